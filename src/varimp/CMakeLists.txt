@@ -1,0 +1,8 @@
+# The varimp tool: one translation unit per command, so that a change rebuilds only its command.
+file(GLOB varimp_commands CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cpp)
+add_executable(varimp main.cpp ${varimp_commands})
+target_link_libraries(varimp PRIVATE CGAL::Variational_implicit_3)
+if(TARGET PNG::PNG)
+  target_link_libraries(varimp PRIVATE PNG::PNG)
+endif()
+install(TARGETS varimp)

@@ -1,0 +1,52 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// varimp: polygonal meshes to variational implicit surfaces, from the command line.
+#include "cli.h"
+#include "command.h"
+
+#include <CGAL/Variational_implicit_3/exceptions.h>
+
+#include <exception>
+#include <iostream>
+#include <new>
+
+namespace {
+
+void print_help(std::ostream& os)
+{
+  os << "varimp: polygonal meshes to smooth variational implicit surfaces (Yngve & Turk 2002, on CGAL)\n\n"
+        "Usage:\n";
+  for(const auto& [name, command] : varimp::commands()) os << command.synopsis << "\n";
+  os << "\nRelative distances (tolerance, offset, facet sizes) are fractions of the input's bounding-box "
+        "diagonal.\nMesh files: OFF, OBJ, PLY, STL.\n";
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+  std::vector<std::string> args(argv + 1, argv + argc);
+  if(args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
+    print_help(args.empty() ? std::cerr : std::cout);
+    return args.empty() ? 2 : 0;
+  }
+  auto it = varimp::commands().find(args[0]);
+  if(it == varimp::commands().end()) {
+    std::cerr << "varimp: unknown command '" << args[0] << "' (see varimp --help)\n";
+    return 2;
+  }
+  try {
+    return it->second.run(std::vector<std::string>(args.begin() + 1, args.end()));
+  } catch(const varimp::Usage_error& e) {
+    std::cerr << "varimp " << args[0] << ": " << e.what() << "\nusage:\n" << it->second.synopsis << "\n";
+    return 2;
+  } catch(const CGAL::Variational_implicit_3::Error& e) {
+    std::cerr << "varimp " << args[0] << ": " << e.what() << "\n";
+    return 1;
+  } catch(const std::bad_alloc&) {
+    std::cerr << "varimp " << args[0] << ": out of memory\n";
+    return 1;
+  } catch(const std::exception& e) {
+    std::cerr << "varimp " << args[0] << ": " << e.what() << "\n";
+    return 1;
+  }
+}
