@@ -32,9 +32,11 @@ function(varimp_link_dependencies target)
   endif()
   if(VARIMP_HAS_OPENBLAS)
     # Users who link the package get Eigen's BLAS/LAPACKE back-ends without knowing about them.
+    # The complex types keep LAPACKE from including C's <complex.h>, whose macro `I` breaks C++ code.
     target_compile_definitions(${target} INTERFACE EIGEN_USE_BLAS EIGEN_USE_LAPACKE
-                                                   CGAL_VARIATIONAL_IMPLICIT_3_HAS_OPENBLAS)
-    target_include_directories(${target} INTERFACE ${VARIMP_LAPACKE_INCLUDE_DIR})
+                                                   CGAL_VARIATIONAL_IMPLICIT_3_HAS_OPENBLAS
+                                                   "lapack_complex_float=std::complex<float>"
+                                                   "lapack_complex_double=std::complex<double>")
     target_link_libraries(${target} INTERFACE ${VARIMP_LAPACKE_LIBRARY} ${VARIMP_OPENBLAS_LIBRARY})
   endif()
 endfunction()

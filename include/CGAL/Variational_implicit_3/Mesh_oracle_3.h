@@ -1,0 +1,444 @@
+// Copyright (c) 2026 The Variational_implicit_3 developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The mesh oracle: closest point, unsigned distance, generalized winding number, inside test and
+// signed distance for a triangle mesh or soup, robust to holes, cracks, self-intersections,
+// duplicate, flipped and inside-out faces.
+
+#ifndef CGAL_VARIATIONAL_IMPLICIT_3_MESH_ORACLE_3_H
+#define CGAL_VARIATIONAL_IMPLICIT_3_MESH_ORACLE_3_H
+
+#include <CGAL/Variational_implicit_3/exceptions.h>
+#include <CGAL/Variational_implicit_3/read_triangle_soup.h>
+#include <CGAL/Variational_implicit_3/internal/Fast_winding_number.h>
+#include <CGAL/Variational_implicit_3/internal/Soup_topology.h>
+
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
+#include <CGAL/AABB_triangle_primitive.h>
+#include <CGAL/Bbox_3.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Kernel_traits.h>
+#include <CGAL/Named_function_parameters.h>
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/boost/graph/named_params_helper.h>
+#include <CGAL/Polygon_mesh_processing/polygon_mesh_to_polygon_soup.h>
+
+#ifdef CGAL_LINKED_WITH_TBB
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#endif
+
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <memory>
+#include <type_traits>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Variational_implicit_3 {
+
+/// \ingroup PkgVariationalImplicit3Ref
+/// How the oracle turns the faces' orientation into an inside.
+enum class Orientation_handling
+{
+  /// Trust the faces: inside is where the raw winding number is >= 1/2 (an inside-out mesh is all
+  /// outside).
+  as_given,
+  /// Fix minority faces (see `Mesh_oracle_3`), then flip every face if the whole mesh encloses
+  /// negative volume. Keeps intended cavities (inward inner shells) as cavities.
+  global,
+  /// Fix minority faces, then flip each connected component that encloses negative volume (the
+  /// default): inside-out meshes and single inverted shells are repaired; an inward inner shell is
+  /// taken as an orientation mistake and filled, not as a cavity.
+  per_component
+};
+
+/// \ingroup PkgVariationalImplicit3Ref
+/// Options of `Mesh_oracle_3` that CGAL's named parameters do not cover; fluent setters.
+class Mesh_oracle_options
+{
+public:
+  /// Orientation handling (default `Orientation_handling::per_component`).
+  Mesh_oracle_options& orientation(Orientation_handling o) { orientation_ = o; return *this; }
+  /// Far-field acceptance ratio beta of the fast winding number: a tree node is summed by its
+  /// expansion when the query is farther than beta times its radius from its centre (default 2;
+  /// larger is slower and more accurate). Must be > 1.
+  Mesh_oracle_options& winding_number_beta(double b) { beta_ = b; return *this; }
+  /// Evaluate winding numbers by the exact sum over all triangles (slow; for checks). Default false.
+  Mesh_oracle_options& exact_winding_number(bool e) { exact_ = e; return *this; }
+
+  /// \name Getters
+  /// @{
+  Orientation_handling orientation() const { return orientation_; }
+  double winding_number_beta() const { return beta_; }
+  bool exact_winding_number() const { return exact_; }
+  /// @}
+
+private:
+  Orientation_handling orientation_ = Orientation_handling::per_component;
+  double beta_ = 2.0;
+  bool exact_ = false;
+};
+
+namespace internal {
+
+template <class TriangleMesh>
+struct Oracle_default_traits
+{
+  typedef typename boost::property_map<TriangleMesh, CGAL::vertex_point_t>::const_type VPM;
+  typedef typename CGAL::Kernel_traits<typename boost::property_traits<VPM>::value_type>::Kernel type;
+};
+template <class K>
+struct Oracle_default_traits<Triangle_soup<K>>
+{
+  typedef K type;
+};
+
+template <class F>
+void parallel_for_index(std::size_t n, const F& f)
+{
+#ifdef CGAL_LINKED_WITH_TBB
+  if(n >= 512) {
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 256), [&](const tbb::blocked_range<std::size_t>& r) {
+      for(std::size_t i = r.begin(); i != r.end(); ++i) f(i);
+    });
+    return;
+  }
+#endif
+  for(std::size_t i = 0; i < n; ++i) f(i);
+}
+
+} // namespace internal
+
+/// \ingroup PkgVariationalImplicit3Ref
+/// Answers distance and inside/outside questions about a triangle mesh or soup.
+///
+/// The core works on a cleaned triangle soup (see `clean_triangle_soup()`): a mesh given as a
+/// `FaceGraph` is converted to one, polygons are triangulated, degenerate faces dropped and
+/// unreferenced vertices ignored. Connectivity (components, patches) is computed after welding
+/// exactly-coincident vertices.
+///
+/// - Distances and closest points come from a `CGAL::AABB_tree` over the triangles (with
+///   accelerated distance queries), in the input's units.
+/// - The generalized winding number w(q) = (1/4 pi) sum of the triangles' signed solid angles is
+///   evaluated hierarchically (Barill et al. 2018): a binary BVH over the triangles (leaves of at most
+///   8), each node with order-1 and order-2 far-field terms about its area-weighted centre, used when
+///   the query is farther than beta (default 2) node radii from the centre; nearer triangles are
+///   summed exactly (Van Oosterom & Strackee). A query costs O(log n) node visits. Measured accuracy
+///   at beta = 2 (max |fast - exact| over random points of the bounding box, 1.2x enlarged):
+///   about 2e-3 on spot (5.9k faces) and 3e-3 on nefertiti (100k faces); median about 1e-5.
+///   Answers are deterministic (sequential per query; batches write each answer in place).
+/// - Inside means oriented winding number >= 1/2.
+///
+/// **Orientation handling** (`Orientation_handling`, default per component). `winding_number()`
+/// is the raw value the faces give (about -1 inside an inside-out mesh). `is_inside()`,
+/// `signed_distance()` and `oriented_winding_number()` use per-triangle signs: (1) within each patch
+/// of faces connected through two-face edges, orientation is propagated and faces disagreeing with
+/// the area majority of their patch (a few flipped faces) are flipped back; (2) each connected
+/// component enclosing negative signed volume after that (inside-out, like horse.ply) is flipped.
+/// Degradation: a flipped face that is its own patch (isolated by non-manifold edges) is not
+/// repaired; it then perturbs w by at most 2 * (its solid angle) / 4 pi, i.e. only near itself.
+/// Near holes the winding number drifts smoothly between 0 and 1; `is_ambiguous()` flags such
+/// answers so that callers can skip them. Nested outward shells are unioned (w = 2 is inside).
+///
+/// Side_of_triangle_mesh is not used as a fast path: the hierarchical winding number was already
+/// fast enough and has no failure mode on points near edges of self-intersecting meshes.
+///
+/// \tparam TriangleMesh only selects the default `Gt`: `Triangle_soup<K>` (the default, with
+///         `K = Epick`) or a model of `FaceGraph` whose point type's kernel becomes `Gt`. Every
+///         instantiation accepts any `FaceGraph` and any soup (the constructors are templates); the
+///         stored representation is always the cleaned soup. This keeps one class for both inputs.
+/// \tparam Gt a model of `Kernel` with a floating-point `FT` (default: derived from `TriangleMesh`).
+///
+/// The oracle is cheap to copy (the data is shared, immutable) and all queries are thread-safe.
+template <class TriangleMesh = Triangle_soup<CGAL::Exact_predicates_inexact_constructions_kernel>,
+          class Gt = typename internal::Oracle_default_traits<TriangleMesh>::type>
+class Mesh_oracle_3
+{
+public:
+  /// \name Types
+  /// @{
+  typedef Gt Geom_traits;                              ///< the kernel
+  typedef typename Gt::FT FT;                          ///< number type
+  typedef typename Gt::Point_3 Point_3;                ///< point type
+  typedef typename Gt::Triangle_3 Triangle_3;          ///< triangle type
+  typedef std::array<std::size_t, 3> Triangle_indices; ///< a triangle: three indices into `points()`
+  typedef std::pair<Point_3, std::size_t> Point_and_triangle; ///< a closest point and its triangle index
+  /// All per-point answers of one query (`query()`).
+  struct Answer
+  {
+    double winding_number;          ///< raw, as the faces give it
+    double oriented_winding_number; ///< after orientation handling
+    bool inside;                    ///< oriented_winding_number >= 1/2
+    FT distance;                    ///< unsigned distance to the surface
+  };
+  /// @}
+
+private:
+  typedef typename std::vector<Triangle_3>::const_iterator Triangle_iterator;
+  typedef CGAL::AABB_triangle_primitive<Gt, Triangle_iterator> Primitive;
+  typedef CGAL::AABB_traits<Gt, Primitive> AABB_traits;
+  typedef CGAL::AABB_tree<AABB_traits> Tree;
+
+  struct Data
+  {
+    Triangle_soup<Gt> soup;
+    std::vector<std::size_t> component;
+    std::size_t number_of_components = 0;
+    std::vector<signed char> sign;
+    std::vector<char> component_flipped;
+    CGAL::Bbox_3 bbox;
+    FT diagonal = 0;
+    std::vector<Triangle_3> triangles3;
+    Tree tree;
+    internal::Fast_winding_number fwn;
+    Mesh_oracle_options options;
+  };
+
+public:
+  /// \name Construction
+  /// @{
+
+  /// From a triangle soup (cleaned again, cheaply, so a hand-made soup is fine).
+  /// \throws Invalid_input_error no faces, bad indices, non-finite coordinates, all faces degenerate,
+  ///         or a flat mesh (all vertices in one plane)
+  explicit Mesh_oracle_3(const Triangle_soup<Gt>& soup, const Mesh_oracle_options& options = Mesh_oracle_options())
+  {
+    init(soup.points, soup.triangles, options);
+  }
+
+  /// From a polygon soup: `points` and `polygons` (a range of ranges of indices; any polygon size).
+  /// \throws Invalid_input_error as above
+  template <class PolygonRange>
+  Mesh_oracle_3(const std::vector<Point_3>& points, const PolygonRange& polygons,
+                const Mesh_oracle_options& options = Mesh_oracle_options())
+  {
+    init(points, polygons, options);
+  }
+
+  /// From a `FaceGraph` (e.g. `Polyhedron_3`, `Surface_mesh`); named parameter `vertex_point_map`
+  /// (default `get(CGAL::vertex_point, g)`). Faces of any degree are triangulated.
+  /// \throws Invalid_input_error as above
+  template <class FaceGraph, class NamedParameters = CGAL::parameters::Default_named_parameters>
+  explicit Mesh_oracle_3(const FaceGraph& g, const NamedParameters& np = CGAL::parameters::default_values(),
+                         const Mesh_oracle_options& options = Mesh_oracle_options())
+  {
+    std::vector<std::array<double, 3>> pts;
+    std::vector<std::vector<std::size_t>> polys;
+    CGAL::Polygon_mesh_processing::polygon_mesh_to_polygon_soup(g, pts, polys, np);
+    init(pts, polys, options);
+  }
+  /// @}
+
+  /// \name The cleaned soup and its facts
+  /// @{
+  const std::vector<Point_3>& points() const { return d_->soup.points; }              ///< referenced points
+  const std::vector<Triangle_indices>& triangles() const { return d_->soup.triangles; }///< cleaned triangles
+  std::size_t number_of_triangles() const { return d_->soup.triangles.size(); }        ///< triangle count
+  const Mesh_facts& facts() const { return d_->soup.facts; }                           ///< facts of the input
+  const CGAL::Bbox_3& bbox() const { return d_->bbox; }                                ///< bounding box
+  FT diagonal() const { return d_->diagonal; }                                         ///< bounding-box diagonal length
+  /// Connected-component index of triangle `t` (faces sharing a welded vertex are connected).
+  std::size_t component(std::size_t t) const { return d_->component[t]; }
+  const std::vector<std::size_t>& components() const { return d_->component; }        ///< per-triangle component indices
+  std::size_t number_of_components() const { return d_->number_of_components; }       ///< component count
+  /// Whether component `c` was found inside-out and flipped (always false with `as_given`).
+  bool is_component_flipped(std::size_t c) const { return d_->component_flipped[c] != 0; }
+  /// Per-triangle sign (+1 or -1) used for the oriented winding number.
+  const std::vector<signed char>& triangle_signs() const { return d_->sign; }
+  const Mesh_oracle_options& options() const { return d_->options; }                   ///< options in use
+  /// Memory held by the acceleration structures (AABB tree, winding-number tree), in bytes (estimate).
+  std::size_t memory_bytes() const
+  {
+    return d_->fwn.memory_bytes() + d_->triangles3.capacity() * sizeof(Triangle_3) +
+           d_->tree.size() * (2 * sizeof(CGAL::Bbox_3) + sizeof(Primitive) + sizeof(Point_3) * 2 + 64);
+  }
+  /// @}
+
+  /// \name Single queries (thread-safe)
+  /// @{
+
+  /// Closest point of the surface to `p` and the index of its triangle in `triangles()`.
+  Point_and_triangle closest_point(const Point_3& p) const
+  {
+    auto r = d_->tree.closest_point_and_primitive(p);
+    return Point_and_triangle(r.first, static_cast<std::size_t>(r.second - d_->triangles3.begin()));
+  }
+  /// Squared unsigned distance from `p` to the surface.
+  FT squared_distance(const Point_3& p) const { return d_->tree.squared_distance(p); }
+  /// Unsigned distance from `p` to the surface.
+  FT distance(const Point_3& p) const { return CGAL::sqrt(squared_distance(p)); }
+
+  /// Generalized winding number as the faces give it (1 inside an outward closed mesh, -1 inside an
+  /// inside-out one, fractional near holes).
+  double winding_number(const Point_3& p) const
+  {
+    double q[3] = {CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())}, r, o;
+    if(d_->options.exact_winding_number()) d_->fwn.exact(q, r, o);
+    else d_->fwn.template evaluate<internal::Fast_winding_number::RAW>(q, r, o);
+    return r;
+  }
+  /// Winding number after orientation handling (about 1 inside, 0 outside whatever the orientation).
+  double oriented_winding_number(const Point_3& p) const
+  {
+    double q[3] = {CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())}, r, o;
+    if(d_->options.exact_winding_number()) d_->fwn.exact(q, r, o);
+    else d_->fwn.template evaluate<internal::Fast_winding_number::ORIENTED>(q, r, o);
+    return o;
+  }
+  /// Raw and oriented winding numbers in one traversal.
+  std::pair<double, double> winding_numbers(const Point_3& p) const
+  {
+    double q[3] = {CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())}, r, o;
+    if(d_->options.exact_winding_number()) d_->fwn.exact(q, r, o);
+    else d_->fwn.template evaluate<internal::Fast_winding_number::BOTH>(q, r, o);
+    return {r, o};
+  }
+  /// Raw and oriented winding numbers by the exact sum over all triangles (O(n); for checks).
+  std::pair<double, double> exact_winding_numbers(const Point_3& p) const
+  {
+    double q[3] = {CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())}, r, o;
+    d_->fwn.exact(q, r, o);
+    return {r, o};
+  }
+  /// Inside test: oriented winding number >= 1/2.
+  bool is_inside(const Point_3& p) const { return oriented_winding_number(p) >= 0.5; }
+  /// Signed distance: negative inside (`is_inside()`), in the input's units.
+  FT signed_distance(const Point_3& p) const
+  {
+    const FT d = distance(p);
+    return is_inside(p) ? -d : d;
+  }
+  /// Everything at once: raw and oriented winding numbers, inside flag, unsigned distance.
+  Answer query(const Point_3& p) const
+  {
+    const auto w = winding_numbers(p);
+    return Answer{w.first, w.second, w.second >= 0.5, distance(p)};
+  }
+  /// Whether an oriented winding number is too close to 1/2 to trust its sign:
+  /// |w - 1/2| < `margin`. On closed clean meshes w is within 1e-2 of 0 or 1 away from the surface;
+  /// near holes and in cracks it takes intermediate values. Callers counting sign errors skip these.
+  static bool is_ambiguous(double oriented_winding_number, double margin = 0.25)
+  {
+    return !(std::abs(oriented_winding_number - 0.5) >= margin);
+  }
+  /// @}
+
+  /// \name Batch queries (parallel with TBB when `CGAL_LINKED_WITH_TBB`; deterministic)
+  /// @{
+  std::vector<Point_and_triangle> closest_points(const std::vector<Point_3>& ps) const ///< see `closest_point()`
+  {
+    std::vector<Point_and_triangle> out(ps.size());
+    internal::parallel_for_index(ps.size(), [&](std::size_t i) { out[i] = closest_point(ps[i]); });
+    return out;
+  }
+  std::vector<FT> distances(const std::vector<Point_3>& ps) const ///< see `distance()`
+  {
+    std::vector<FT> out(ps.size());
+    internal::parallel_for_index(ps.size(), [&](std::size_t i) { out[i] = distance(ps[i]); });
+    return out;
+  }
+  std::vector<double> winding_numbers(const std::vector<Point_3>& ps) const ///< see `winding_number()`
+  {
+    std::vector<double> out(ps.size());
+    internal::parallel_for_index(ps.size(), [&](std::size_t i) { out[i] = winding_number(ps[i]); });
+    return out;
+  }
+  std::vector<double> oriented_winding_numbers(const std::vector<Point_3>& ps) const ///< see `oriented_winding_number()`
+  {
+    std::vector<double> out(ps.size());
+    internal::parallel_for_index(ps.size(), [&](std::size_t i) { out[i] = oriented_winding_number(ps[i]); });
+    return out;
+  }
+  /// 1 where `is_inside()`, 0 elsewhere (char, so that parallel writes are safe).
+  std::vector<char> are_inside(const std::vector<Point_3>& ps) const
+  {
+    std::vector<char> out(ps.size());
+    internal::parallel_for_index(ps.size(), [&](std::size_t i) { out[i] = is_inside(ps[i]) ? 1 : 0; });
+    return out;
+  }
+  std::vector<FT> signed_distances(const std::vector<Point_3>& ps) const ///< see `signed_distance()`
+  {
+    std::vector<FT> out(ps.size());
+    internal::parallel_for_index(ps.size(), [&](std::size_t i) { out[i] = signed_distance(ps[i]); });
+    return out;
+  }
+  std::vector<Answer> queries(const std::vector<Point_3>& ps) const ///< see `query()`
+  {
+    std::vector<Answer> out(ps.size());
+    internal::parallel_for_index(ps.size(), [&](std::size_t i) { out[i] = query(ps[i]); });
+    return out;
+  }
+  /// @}
+
+private:
+  template <class PointRange, class PolygonRange>
+  void init(const PointRange& pts, const PolygonRange& polys, const Mesh_oracle_options& options)
+  {
+    if(!(options.winding_number_beta() > 1.0) || !std::isfinite(options.winding_number_beta()))
+      throw Invalid_input_error("winding_number_beta must be a finite number > 1");
+    auto d = std::make_shared<Data>();
+    d->options = options;
+    internal::Soup_topology T;
+    d->soup = internal::clean_soup<Gt>(pts, polys, &T);
+    const auto& P = d->soup.points;
+    const auto& tris = d->soup.triangles;
+
+    // flat meshes bound no volume
+    {
+      typename Gt::Coplanar_3 coplanar = Gt().coplanar_3_object();
+      const Point_3 &a = P[tris[0][0]], &b = P[tris[0][1]], &c = P[tris[0][2]];
+      bool flat = true;
+      for(const Point_3& p : P)
+        if(!coplanar(a, b, c, p)) { flat = false; break; }
+      if(flat) throw Invalid_input_error("the mesh is flat (all its vertices lie in one plane): it encloses no volume");
+    }
+    d->bbox = CGAL::Bbox_3();
+    for(const Point_3& p : P) d->bbox += p.bbox();
+    const double dx = d->bbox.xmax() - d->bbox.xmin(), dy = d->bbox.ymax() - d->bbox.ymin(),
+                 dz = d->bbox.zmax() - d->bbox.zmin();
+    d->diagonal = FT(std::sqrt(dx * dx + dy * dy + dz * dz));
+
+    // orientation signs
+    d->component = T.component;
+    d->number_of_components = T.number_of_components;
+    d->component_flipped.assign(T.number_of_components, 0);
+    d->sign.assign(tris.size(), 1);
+    if(options.orientation() != Orientation_handling::as_given) {
+      double total = 0;
+      for(double v : T.component_volume_fixed) total += v;
+      for(std::size_t c = 0; c < T.number_of_components; ++c) {
+        const double s = T.component_scale[c], tiny = 1e-9 * s * s * s;
+        if(options.orientation() == Orientation_handling::per_component)
+          d->component_flipped[c] = T.component_volume_fixed[c] < -tiny ? 1 : 0;
+        else
+          d->component_flipped[c] = total < 0 ? 1 : 0;
+      }
+      for(std::size_t t = 0; t < tris.size(); ++t)
+        d->sign[t] = static_cast<signed char>(T.consistent[t] * (d->component_flipped[d->component[t]] ? -1 : 1));
+    }
+
+    // AABB tree
+    d->triangles3.reserve(tris.size());
+    for(const auto& t : tris) d->triangles3.emplace_back(P[t[0]], P[t[1]], P[t[2]]);
+    d->tree.insert(d->triangles3.begin(), d->triangles3.end());
+    d->tree.build();
+    d->tree.accelerate_distance_queries();
+
+    // winding-number hierarchy
+    std::vector<std::array<double, 3>> xyz(P.size());
+    for(std::size_t i = 0; i < P.size(); ++i) xyz[i] = internal::xyz(P[i]);
+    d->fwn.build(xyz, tris, d->sign, options.winding_number_beta());
+    d_ = std::move(d);
+  }
+
+  std::shared_ptr<const Data> d_;
+};
+
+} // namespace Variational_implicit_3
+} // namespace CGAL
+
+#endif // CGAL_VARIATIONAL_IMPLICIT_3_MESH_ORACLE_3_H

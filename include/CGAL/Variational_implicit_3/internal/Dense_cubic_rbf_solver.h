@@ -1,0 +1,328 @@
+// Copyright (c) 2026 The Variational_implicit_3 developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The dense solver for the cubic RBF interpolation system
+//
+//     [ A   P ] [w]   [h]        A_ij = |x_i - x_j|^3,   P_i = [1 x_i y_i z_i],
+//     [ P^T 0 ] [c] = [0],
+//
+// which is symmetric but indefinite. phi(r) = r^3 is conditionally positive definite of order 2, so
+// A is positive definite on the null space of P^T. We parametrize that null space with a *local*
+// basis: four well-spread "base" points b_0..b_3 carry the polynomial, and every other point i gets
+// the basis vector e_i - sum_k lambda_ik e_{b_k}, lambda_i being the barycentric coordinates of x_i in
+// the base tetrahedron (so that P^T of the vector vanishes). In that basis the reduced matrix
+//
+//     B_ij = A_ij - lambda_j . a_i - lambda_i . a_j + lambda_i^T A_bb lambda_j,   a_i = (A_{i b_k})_k,
+//
+// is symmetric positive definite and is factored by Cholesky (half the flops of an LU of the full
+// system). Unlike an orthonormal null-space basis (Householder QR of P), this basis does not change
+// when points are added: adding k constraints to n extends the factor by a block row,
+//
+//     L21 = B21 L11^-T,   L22 = chol(B22 - L21 L21^T),
+//
+// at O(n^2 k) cost instead of a fresh O(n^3) factorization. That is what the fitting loop does between
+// iterations. The dense kernels (TRSM, SYRK, POTRF) go to OpenBLAS/LAPACKE through Eigen when the
+// build has them.
+//
+// Accuracy: the solution is refined against the full system (residuals by direct summation, O(N^2))
+// until the residual stops improving. Should Cholesky break down (numerically coincident points), the
+// solver falls back to a partially pivoted LU of the full system, for this and later solves.
+
+#ifndef CGAL_VARIATIONAL_IMPLICIT_3_INTERNAL_DENSE_CUBIC_RBF_SOLVER_H
+#define CGAL_VARIATIONAL_IMPLICIT_3_INTERNAL_DENSE_CUBIC_RBF_SOLVER_H
+
+#include <CGAL/Variational_implicit_3/exceptions.h>
+#include <CGAL/Variational_implicit_3/internal/cubic_kernel_sum.h>
+#include <CGAL/Variational_implicit_3/internal/parallel.h>
+
+#include <Eigen/Cholesky>
+#include <Eigen/Dense>
+#include <Eigen/LU>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Variational_implicit_3 {
+namespace internal {
+
+class Dense_cubic_rbf_solver
+{
+public:
+  /// What the last solve did.
+  struct Statistics
+  {
+    std::size_t refinement_steps = 0;
+    bool lu_fallback = false;      ///< the full-system LU was used (Cholesky broke down at some point)
+    double max_residual = 0;       ///< max_i |h_i - f(x_i)| after refinement, normalized units
+  };
+
+  /// Appends constraints (normalized coordinates, values in normalized units). They take effect at
+  /// the next `solve()`.
+  void add_constraints(const std::vector<std::array<double, 3>>& points, const std::vector<double>& values)
+  {
+    CGAL_precondition(points.size() == values.size());
+    for(std::size_t i = 0; i < points.size(); ++i) {
+      x_.push_back(points[i][0]);
+      y_.push_back(points[i][1]);
+      z_.push_back(points[i][2]);
+      h_.push_back(values[i]);
+    }
+  }
+
+  /// The number of constraints added so far.
+  std::size_t size() const { return h_.size(); }
+
+  /// Bytes the factorization of `n` constraints needs (the dense factor, plus the full system for
+  /// the LU fallback's worst case is not counted).
+  static double bytes_for(std::size_t n) { return 8.0 * double(n) * double(n); }
+
+  /// Solves with all constraints added so far, extending the previous factorization where it can.
+  /// \throws Invalid_input_error if fewer than four constraints, or all are coplanar.
+  /// \throws Numerical_error if even the LU fallback finds the system singular.
+  void solve()
+  {
+    const std::size_t N = size();
+    if(N < 4) throw Invalid_input_error("at least 4 points are needed, got " + std::to_string(N));
+    if(!has_base_) choose_base();
+    for(std::size_t i = nonbase_.size() + 4; i < N; ++i) append_nonbase(i);
+
+    if(!use_lu_ && !extend_cholesky()) use_lu_ = true;
+    if(use_lu_) factor_lu();
+
+    std::vector<double> rhs = h_;
+    std::vector<double> w(N, 0.0), dw;
+    std::array<double, 4> c{{0, 0, 0, 0}}, dc;
+    solve_with_factor(rhs, w, c);
+    stats_ = Statistics();
+    stats_.lu_fallback = use_lu_;
+    // Iterative refinement against the full system.
+    double hmax = 0;
+    for(double v : h_) hmax = (std::max)(hmax, std::abs(v));
+    double best = residual(w, c, rhs);
+    for(int step = 0; step < 4 && best > 1e-15 * (std::max)(hmax, 1e-300); ++step) {
+      solve_with_factor(rhs, dw, dc);
+      std::vector<double> w2(N);
+      for(std::size_t i = 0; i < N; ++i) w2[i] = w[i] + dw[i];
+      std::array<double, 4> c2;
+      for(int k = 0; k < 4; ++k) c2[k] = c[k] + dc[k];
+      std::vector<double> rhs2;
+      const double r2 = residual(w2, c2, rhs2);
+      if(!(r2 < best)) break;
+      w.swap(w2);
+      c = c2;
+      rhs.swap(rhs2);
+      best = r2;
+      ++stats_.refinement_steps;
+    }
+    stats_.max_residual = best;
+    weights_.swap(w);
+    polynomial_ = c;
+  }
+
+  /// The weights, one per constraint in the order added.
+  const std::vector<double>& weights() const { return weights_; }
+  /// b, a_x, a_y, a_z of the polynomial b + a.x.
+  const std::array<double, 4>& polynomial() const { return polynomial_; }
+  const Statistics& statistics() const { return stats_; }
+  const std::vector<double>& x() const { return x_; }
+  const std::vector<double>& y() const { return y_; }
+  const std::vector<double>& z() const { return z_; }
+
+private:
+  static double phi(double ax, double ay, double az, double bx, double by, double bz)
+  {
+    const double dx = ax - bx, dy = ay - by, dz = az - bz;
+    const double r2 = dx * dx + dy * dy + dz * dz;
+    return r2 * std::sqrt(r2);
+  }
+  double phi(std::size_t i, std::size_t j) const { return phi(x_[i], y_[i], z_[i], x_[j], y_[j], z_[j]); }
+
+  // Four points spanning a tetrahedron of large volume (greedy: far apart, far from their line, far
+  // from their plane), so the barycentric coordinates of the others stay moderate.
+  void choose_base()
+  {
+    const std::size_t N = size();
+    auto point = [&](std::size_t i) { return Eigen::Vector3d(x_[i], y_[i], z_[i]); };
+    Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+    for(std::size_t i = 0; i < N; ++i) centroid += point(i);
+    centroid /= double(N);
+    auto argmax = [&](auto&& score) {
+      std::size_t best = 0;
+      double s = -1;
+      for(std::size_t i = 0; i < N; ++i) {
+        const double v = score(point(i));
+        if(v > s) { s = v; best = i; }
+      }
+      return std::make_pair(best, s);
+    };
+    const std::size_t b0 = argmax([&](const Eigen::Vector3d& p) { return (p - centroid).squaredNorm(); }).first;
+    const auto [b1, d01] = argmax([&](const Eigen::Vector3d& p) { return (p - point(b0)).squaredNorm(); });
+    const double extent = std::sqrt(d01);
+    if(!(extent > 0)) throw Invalid_input_error("all points coincide");
+    const Eigen::Vector3d e = (point(b1) - point(b0)).normalized();
+    const auto [b2, dl] = argmax([&](const Eigen::Vector3d& p) {
+      const Eigen::Vector3d d = p - point(b0);
+      return (d - d.dot(e) * e).squaredNorm();
+    });
+    if(!(std::sqrt(dl) > 1e-9 * extent)) throw Invalid_input_error("all points are collinear");
+    const Eigen::Vector3d n = e.cross(point(b2) - point(b0)).normalized();
+    const auto [b3, dp] = argmax([&](const Eigen::Vector3d& p) { return std::abs(n.dot(p - point(b0))); });
+    if(!(dp > 1e-9 * extent)) throw Invalid_input_error("all points are coplanar");
+    base_ = {{b0, b1, b2, b3}};
+    Eigen::Matrix4d M;  // columns [1; b_k]
+    for(int k = 0; k < 4; ++k) M.col(k) << 1.0, x_[base_[k]], y_[base_[k]], z_[base_[k]];
+    Minv_ = M.inverse();
+    for(int k = 0; k < 4; ++k)
+      for(int l = 0; l < 4; ++l) Abb_(k, l) = phi(base_[k], base_[l]);
+    has_base_ = true;
+    for(std::size_t i = 0; i < N; ++i) append_nonbase(i);
+  }
+
+  // Registers constraint i as a non-base point (its barycentric coordinates and base-row terms).
+  void append_nonbase(std::size_t i)
+  {
+    if(std::find(base_.begin(), base_.end(), i) != base_.end()) return;
+    nonbase_.push_back(i);
+    const Eigen::Vector4d lambda = Minv_ * Eigen::Vector4d(1.0, x_[i], y_[i], z_[i]);
+    Eigen::Vector4d a;
+    for(int k = 0; k < 4; ++k) a[k] = phi(i, base_[k]);
+    lambda_.push_back(lambda);
+    a_.push_back(a);
+    t_.push_back(Abb_ * lambda);
+  }
+
+  double reduced_entry(std::size_t r, std::size_t s) const  // rows/columns index nonbase_
+  {
+    return phi(nonbase_[r], nonbase_[s]) - lambda_[s].dot(a_[r]) - lambda_[r].dot(a_[s]) +
+           lambda_[r].dot(t_[s]);
+  }
+
+  // Extends L from `factored_` rows to all non-base points. False if Cholesky breaks down.
+  bool extend_cholesky()
+  {
+    const Eigen::Index n_old = Eigen::Index(factored_), n = Eigen::Index(nonbase_.size());
+    if(n == n_old) return true;
+    const Eigen::Index k = n - n_old;
+    L_.conservativeResize(n, n);
+    parallel_for_ranges(std::size_t(k), 16, [&](std::size_t rb, std::size_t re) {
+      for(std::size_t r = rb; r < re; ++r) {
+        const Eigen::Index row = n_old + Eigen::Index(r);
+        for(Eigen::Index s = 0; s <= row; ++s) L_(row, s) = reduced_entry(std::size_t(row), std::size_t(s));
+      }
+    });
+    if(n_old > 0) {
+      auto L21 = L_.block(n_old, 0, k, n_old);
+      L_.topLeftCorner(n_old, n_old).transpose().triangularView<Eigen::Upper>().solveInPlace<Eigen::OnTheRight>(L21);
+      L_.block(n_old, n_old, k, k).selfadjointView<Eigen::Lower>().rankUpdate(L21, -1.0);
+    }
+    Eigen::Ref<Eigen::MatrixXd> L22 = L_.block(n_old, n_old, k, k);
+    Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>, Eigen::Lower> llt(L22);
+    if(llt.info() != Eigen::Success) {
+      L_.resize(0, 0);
+      factored_ = 0;
+      return false;
+    }
+    factored_ = std::size_t(n);
+    return true;
+  }
+
+  void factor_lu()
+  {
+    const std::size_t N = size();
+    if(lu_size_ == N) return;
+    Eigen::MatrixXd K(N + 4, N + 4);
+    parallel_for_ranges(N, 16, [&](std::size_t b, std::size_t e) {
+      for(std::size_t i = b; i < e; ++i)
+        for(std::size_t j = 0; j < N; ++j) K(Eigen::Index(i), Eigen::Index(j)) = phi(i, j);
+    });
+    for(std::size_t i = 0; i < N; ++i) {
+      const double p[4] = {1.0, x_[i], y_[i], z_[i]};
+      for(int k = 0; k < 4; ++k) K(Eigen::Index(i), Eigen::Index(N) + k) = K(Eigen::Index(N) + k, Eigen::Index(i)) = p[k];
+    }
+    K.bottomRightCorner(4, 4).setZero();
+    lu_.compute(K);
+    const double rcond = lu_.rcond();
+    if(!(rcond > 1e-300) || !std::isfinite(rcond))
+      throw Numerical_error("the interpolation system is numerically singular (coincident points?)");
+    lu_size_ = N;
+  }
+
+  // Solves the full system for right-hand side `h` (size N) with the current factorization.
+  void solve_with_factor(const std::vector<double>& h, std::vector<double>& w, std::array<double, 4>& c) const
+  {
+    const std::size_t N = size();
+    w.assign(N, 0.0);
+    if(use_lu_) {
+      Eigen::VectorXd rhs = Eigen::VectorXd::Zero(Eigen::Index(N) + 4);
+      for(std::size_t i = 0; i < N; ++i) rhs[Eigen::Index(i)] = h[i];
+      const Eigen::VectorXd sol = lu_.solve(rhs);
+      for(std::size_t i = 0; i < N; ++i) w[i] = sol[Eigen::Index(i)];
+      for(int k = 0; k < 4; ++k) c[k] = sol[Eigen::Index(N) + k];
+      return;
+    }
+    const Eigen::Index n = Eigen::Index(nonbase_.size());
+    Eigen::Vector4d hb;
+    for(int k = 0; k < 4; ++k) hb[k] = h[base_[k]];
+    Eigen::VectorXd g(n);
+    for(Eigen::Index r = 0; r < n; ++r) g[r] = h[nonbase_[std::size_t(r)]] - lambda_[std::size_t(r)].dot(hb);
+    L_.triangularView<Eigen::Lower>().solveInPlace(g);
+    L_.triangularView<Eigen::Lower>().transpose().solveInPlace(g);
+    Eigen::Vector4d wb = Eigen::Vector4d::Zero();
+    for(Eigen::Index r = 0; r < n; ++r) {
+      w[nonbase_[std::size_t(r)]] = g[r];
+      wb -= g[r] * lambda_[std::size_t(r)];
+    }
+    for(int k = 0; k < 4; ++k) w[base_[k]] = wb[k];
+    // The polynomial interpolates what the radial part leaves at the base points: M^T c = h_b - (A w)_b.
+    const Cubic_centers_view view{x_.data(), y_.data(), z_.data(), w.data(), N};
+    Eigen::Vector4d rb;
+    for(int k = 0; k < 4; ++k) rb[k] = hb[k] - cubic_sum(view, x_[base_[k]], y_[base_[k]], z_[base_[k]]);
+    const Eigen::Vector4d cc = Minv_.transpose() * rb;
+    for(int k = 0; k < 4; ++k) c[k] = cc[k];
+  }
+
+  // r = h - f(x) at every constraint; returns max |r|.
+  double residual(const std::vector<double>& w, const std::array<double, 4>& c, std::vector<double>& r) const
+  {
+    const std::size_t N = size();
+    r.resize(N);
+    const Cubic_centers_view view{x_.data(), y_.data(), z_.data(), w.data(), N};
+    parallel_for_ranges(N, 64, [&](std::size_t b, std::size_t e) {
+      for(std::size_t i = b; i < e; ++i)
+        r[i] = h_[i] - (cubic_sum(view, x_[i], y_[i], z_[i]) + c[0] + c[1] * x_[i] + c[2] * y_[i] + c[3] * z_[i]);
+    });
+    double m = 0;
+    for(double v : r) {
+      if(!std::isfinite(v)) return std::numeric_limits<double>::infinity();
+      m = (std::max)(m, std::abs(v));
+    }
+    return m;
+  }
+
+  std::vector<double> x_, y_, z_, h_;
+  bool has_base_ = false;
+  std::array<std::size_t, 4> base_{{0, 0, 0, 0}};
+  Eigen::Matrix4d Minv_, Abb_;
+  std::vector<std::size_t> nonbase_;
+  std::vector<Eigen::Vector4d> lambda_, a_, t_;
+  Eigen::MatrixXd L_;            // lower Cholesky factor of B over nonbase_[0, factored_)
+  std::size_t factored_ = 0;
+  bool use_lu_ = false;
+  Eigen::PartialPivLU<Eigen::MatrixXd> lu_;
+  std::size_t lu_size_ = 0;
+  std::vector<double> weights_;
+  std::array<double, 4> polynomial_{{0, 0, 0, 0}};
+  Statistics stats_;
+};
+
+} // namespace internal
+} // namespace Variational_implicit_3
+} // namespace CGAL
+
+#endif // CGAL_VARIATIONAL_IMPLICIT_3_INTERNAL_DENSE_CUBIC_RBF_SOLVER_H

@@ -1,0 +1,43 @@
+// Copyright (c) 2026 The Variational_implicit_3 developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// A parallel loop over an index range with TBB when the build has it, serial otherwise. Each index
+// is processed exactly once and results must not depend on the order, so answers are the same for
+// any number of threads.
+
+#ifndef CGAL_VARIATIONAL_IMPLICIT_3_INTERNAL_PARALLEL_H
+#define CGAL_VARIATIONAL_IMPLICIT_3_INTERNAL_PARALLEL_H
+
+#include <cstddef>
+
+#ifdef CGAL_LINKED_WITH_TBB
+#  include <tbb/blocked_range.h>
+#  include <tbb/parallel_for.h>
+#endif
+
+namespace CGAL {
+namespace Variational_implicit_3 {
+namespace internal {
+
+/// Calls `body(begin, end)` on disjoint sub-ranges covering [0, n); `grain` is the smallest chunk
+/// worth a task.
+template <class Body>
+void parallel_for_ranges(std::size_t n, std::size_t grain, const Body& body)
+{
+#ifdef CGAL_LINKED_WITH_TBB
+  if(n > grain) {
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, grain),
+                      [&](const tbb::blocked_range<std::size_t>& r) { body(r.begin(), r.end()); });
+    return;
+  }
+#else
+  (void)grain;
+#endif
+  if(n > 0) body(std::size_t(0), n);
+}
+
+} // namespace internal
+} // namespace Variational_implicit_3
+} // namespace CGAL
+
+#endif // CGAL_VARIATIONAL_IMPLICIT_3_INTERNAL_PARALLEL_H

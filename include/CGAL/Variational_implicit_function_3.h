@@ -1,0 +1,236 @@
+// Copyright (c) 2026 The Variational_implicit_3 developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The variational implicit function f(x) = sum_i w_i |x - c_i|^3 + a.x + b (the 3D generalization of
+// thin-plate interpolation), as a functor that models CGAL's implicit-function concept.
+
+#ifndef CGAL_VARIATIONAL_IMPLICIT_FUNCTION_3_H
+#define CGAL_VARIATIONAL_IMPLICIT_FUNCTION_3_H
+
+#include <CGAL/Variational_implicit_3/Cubic_rbf_model.h>
+#include <CGAL/Variational_implicit_3/exceptions.h>
+#include <CGAL/Variational_implicit_3/internal/cubic_kernel_sum.h>
+#include <CGAL/Variational_implicit_3/Interpolation_report.h>
+#include <CGAL/Variational_implicit_3/internal/interpolate_constraints.h>
+#include <CGAL/Variational_implicit_3/internal/parallel.h>
+
+#include <CGAL/Algebraic_structure_traits.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/number_utils.h>
+
+#include <cmath>
+#include <iterator>
+#include <memory>
+#include <type_traits>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+
+/// \ingroup PkgVariationalImplicit3Ref
+///
+/// A smooth implicit function defined by radial basis functions φ(r) = r³ and a linear polynomial:
+/// f(x) = Σᵢ wᵢ‖x − cᵢ‖³ + a·x + b, negative inside. It is the variational (thin-plate energy
+/// minimizing) interpolant of its constraints, and, when produced by `make_variational_implicit()`,
+/// approximates the signed distance to the input mesh near its surface, in the input's units.
+///
+/// The functor models the implicit-function concept of CGAL's meshers (`FT operator()(Point_3)`):
+/// pass it to `Implicit_surface_3` / `make_surface_mesh()` or to
+/// `Labeled_mesh_domain_3::create_implicit_mesh_domain()`. It is cheap to copy (the data is shared and
+/// immutable) and all its member functions are thread-safe.
+///
+/// Internally the centres live in normalized coordinates (the input's bounding box centred at the
+/// origin with unit diagonal) for conditioning; every member answers in the user's coordinates.
+///
+/// \tparam Gt a geometric traits class (a CGAL kernel) whose number type has a square root and
+///         converts to `double`; default `Exact_predicates_inexact_constructions_kernel`.
+template <class Gt = Exact_predicates_inexact_constructions_kernel>
+class Variational_implicit_function_3
+{
+  static_assert(!std::is_same<typename Algebraic_structure_traits<typename Gt::FT>::Sqrt, Null_functor>::value,
+                "Variational_implicit_function_3 needs a kernel whose number type has a square root "
+                "(for example Exact_predicates_inexact_constructions_kernel); exact-constructions kernels "
+                "such as Epeck are not supported");
+
+public:
+  /// \name Types
+  /// @{
+  typedef Gt Geom_traits;                   ///< the geometric traits
+  typedef typename Gt::FT FT;               ///< number type
+  typedef typename Gt::Point_3 Point_3;     ///< point type
+  typedef typename Gt::Vector_3 Vector_3;   ///< vector type
+  typedef typename Gt::Sphere_3 Sphere_3;   ///< sphere type
+  typedef Variational_implicit_3::Cubic_rbf_model Model;  ///< the plain data behind the function
+  /// @}
+
+  /// \name Creation
+  /// @{
+
+  /// Builds the function from its plain data (as produced by the fitting or read from a .vif file).
+  /// \throws Variational_implicit_3::Invalid_input_error if the data is inconsistent (array sizes,
+  ///         non-finite numbers, a non-positive scale).
+  explicit Variational_implicit_function_3(Model model)
+    : data_(std::make_shared<const Data>(checked(std::move(model))))
+  {}
+
+  /// Interpolates scattered constraints: the function takes the value `values[i]` at `points[i]`
+  /// (Turk and O'Brien's variational implicit surfaces). Points with exactly the same coordinates and
+  /// the same value are merged (counted in `report`).
+  ///
+  /// \tparam PointRange a range of `Point_3`
+  /// \tparam ValueRange a range of numbers convertible to `double`
+  /// \param report if not null, receives what the solve did (merged duplicates, residual, method).
+  /// \throws Variational_implicit_3::Invalid_input_error for fewer than 4 distinct points, points
+  ///         that are all coplanar, duplicate points with different values, non-finite numbers, or
+  ///         ranges of different sizes.
+  /// \throws Variational_implicit_3::Numerical_error if the system is numerically singular.
+  template <class PointRange, class ValueRange>
+  Variational_implicit_function_3(const PointRange& points, const ValueRange& values,
+                                  Variational_implicit_3::Interpolation_report* report = nullptr)
+    : Variational_implicit_function_3(interpolate(points, values, report))
+  {}
+  /// @}
+
+  /// \name Evaluation
+  /// @{
+
+  /// The value f(p): negative inside, positive outside, zero on the surface.
+  FT operator()(const Point_3& p) const
+  {
+    const Data& d = *data_;
+    const double ux = (to_double(p.x()) - d.model.origin[0]) / d.model.scale;
+    const double uy = (to_double(p.y()) - d.model.origin[1]) / d.model.scale;
+    const double uz = (to_double(p.z()) - d.model.origin[2]) / d.model.scale;
+    return FT(d.model.scale * d.normalized_value(ux, uy, uz));
+  }
+
+  /// The gradient ∇f(p) (in the user's coordinates; near the surface its length is about 1).
+  Vector_3 gradient(const Point_3& p) const { return value_and_gradient(p).second; }
+
+  /// f(p) and ∇f(p) in one pass over the centres.
+  std::pair<FT, Vector_3> value_and_gradient(const Point_3& p) const
+  {
+    const Data& d = *data_;
+    const double ux = (to_double(p.x()) - d.model.origin[0]) / d.model.scale;
+    const double uy = (to_double(p.y()) - d.model.origin[1]) / d.model.scale;
+    const double uz = (to_double(p.z()) - d.model.origin[2]) / d.model.scale;
+    const Variational_implicit_3::internal::Value_and_gradient g = d.normalized_value_and_gradient(ux, uy, uz);
+    return std::make_pair(FT(d.model.scale * g.value), Vector_3(FT(g.gx), FT(g.gy), FT(g.gz)));
+  }
+
+  /// Evaluates f at every point of `points` and writes the values to `out`, in order. Runs in
+  /// parallel when TBB is available; the values are those of `operator()`.
+  /// \tparam PointRange a random-access range of `Point_3`
+  template <class PointRange, class OutputIterator>
+  OutputIterator evaluate(const PointRange& points, OutputIterator out) const
+  {
+    const std::vector<FT> values = evaluate(points);
+    return std::copy(values.begin(), values.end(), out);
+  }
+
+  /// Evaluates f at every point of `points`, in parallel when TBB is available.
+  template <class PointRange>
+  std::vector<FT> evaluate(const PointRange& points) const
+  {
+    const std::size_t n = std::size(points);
+    std::vector<FT> values(n);
+    Variational_implicit_3::internal::parallel_for_ranges(n, 64, [&](std::size_t b, std::size_t e) {
+      auto it = std::begin(points);
+      std::advance(it, b);
+      for(std::size_t i = b; i < e; ++i, ++it) values[i] = (*this)(*it);
+    });
+    return values;
+  }
+  /// @}
+
+  /// \name Queries
+  /// @{
+
+  /// A sphere enclosing the region the function was fitted over (and its zero set), in user
+  /// coordinates, for the meshers.
+  Sphere_3 bounding_sphere() const
+  {
+    const auto& s = data_->model.bounding_sphere;
+    return Sphere_3(Point_3(s[0], s[1], s[2]), FT(s[3] * s[3]));
+  }
+
+  /// A point where f < 0 (as `Poisson_reconstruction_function::get_inner_point()`).
+  /// \throws Variational_implicit_3::Invalid_input_error if no such point is known (the function
+  ///         has no inside).
+  Point_3 get_inner_point() const
+  {
+    const auto& pts = data_->model.inner_points;
+    if(pts.empty()) throw Variational_implicit_3::Invalid_input_error("the implicit function has no inside (f >= 0 everywhere it was sampled)");
+    return Point_3(pts.front()[0], pts.front()[1], pts.front()[2]);
+  }
+
+  /// One point with f < 0 in each separate part of the inside that is known (a fit stores one per
+  /// component of the input), in user coordinates; meshers need a seed in every part.
+  std::vector<Point_3> inner_points() const
+  {
+    std::vector<Point_3> result;
+    for(const auto& p : data_->model.inner_points) result.emplace_back(p[0], p[1], p[2]);
+    return result;
+  }
+
+  /// The number of radial basis centres.
+  std::size_t number_of_centers() const { return data_->model.size(); }
+
+  /// The maximum error the fit reached, relative to the bounding-box diagonal of its input (0 for a
+  /// function interpolating given constraints).
+  double tolerance() const { return data_->model.tolerance; }
+
+  /// The plain data (centres, weights, polynomial, normalization).
+  const Model& model() const { return data_->model; }
+  /// @}
+
+private:
+  struct Data
+  {
+    explicit Data(Model m) : model(std::move(m)) {}
+    Variational_implicit_3::internal::Cubic_centers_view view() const
+    {
+      return {model.cx.data(), model.cy.data(), model.cz.data(), model.weights.data(), model.size()};
+    }
+    double normalized_value(double ux, double uy, double uz) const
+    {
+      const auto& c = model.polynomial;
+      return Variational_implicit_3::internal::cubic_sum(view(), ux, uy, uz) + c[0] + c[1] * ux + c[2] * uy + c[3] * uz;
+    }
+    Variational_implicit_3::internal::Value_and_gradient normalized_value_and_gradient(double ux, double uy, double uz) const
+    {
+      const auto& c = model.polynomial;
+      Variational_implicit_3::internal::Value_and_gradient g =
+          Variational_implicit_3::internal::cubic_sum_and_gradient(view(), ux, uy, uz);
+      g.value += c[0] + c[1] * ux + c[2] * uy + c[3] * uz;
+      g.gx += c[1];
+      g.gy += c[2];
+      g.gz += c[3];
+      return g;
+    }
+    Model model;
+  };
+
+  template <class PointRange, class ValueRange>
+  static Model interpolate(const PointRange& points, const ValueRange& values,
+                           Variational_implicit_3::Interpolation_report* report)
+  {
+    std::vector<std::array<double, 3>> p;
+    std::vector<double> h;
+    for(const auto& q : points) p.push_back({{to_double(q.x()), to_double(q.y()), to_double(q.z())}});
+    for(const auto& v : values) h.push_back(to_double(v));
+    return Variational_implicit_3::internal::interpolate_constraints(p, h, report);
+  }
+
+  static Model checked(Model m)
+  {
+    Variational_implicit_3::internal::check_model(m);
+    return m;
+  }
+
+  std::shared_ptr<const Data> data_;
+};
+
+} // namespace CGAL
+
+#endif // CGAL_VARIATIONAL_IMPLICIT_FUNCTION_3_H
