@@ -35,6 +35,8 @@
 #include <CGAL/Variational_implicit_3/internal/cubic_kernel_sum.h>
 #include <CGAL/Variational_implicit_3/internal/parallel.h>
 
+#include <CGAL/assertions.h>
+
 #include <Eigen/Cholesky>
 #include <Eigen/Dense>
 #include <Eigen/LU>
