@@ -145,10 +145,28 @@ public:
           const double s = set == 0 ? 1.0 : sgn_[i];
           const auto& N = vecarea[order_[i]];
           const auto& ct = centroid[order_[i]];
+          // second moment of the triangle about c: (1/12) (sum_v v v^T + S S^T), v = vertex - c, S = sum_v v
+          const double* P = &xyz_[9 * i];
+          double v[3][3], S[3] = {0, 0, 0};
+          for(int k = 0; k < 3; ++k)
+            for(int dd = 0; dd < 3; ++dd) { v[k][dd] = P[3 * k + dd] - c[dd]; S[dd] += v[k][dd]; }
+          double C[6]; // xx xy xz yy yz zz
+          const int jj[6] = {0, 0, 0, 1, 1, 2}, kk[6] = {0, 1, 2, 1, 2, 2};
+          for(int e = 0; e < 6; ++e)
+            C[e] = (v[0][jj[e]] * v[0][kk[e]] + v[1][jj[e]] * v[1][kk[e]] + v[2][jj[e]] * v[2][kk[e]] + S[jj[e]] * S[kk[e]]) / 12.0;
           for(int a = 0; a < 3; ++a) {
             M.m1[a] += s * N[a];
             for(int b = 0; b < 3; ++b) M.m2[3 * a + b] += s * N[a] * (ct[b] - c[b]);
+            for(int e = 0; e < 6; ++e) M.m3[6 * a + e] += s * N[a] * C[e];
           }
+        }
+        // L_k = 2 sum_i M3_iik + sum_j M3_kjj (the linear part of the order-3 term)
+        const int sym[3][3] = {{0, 1, 2}, {1, 3, 4}, {2, 4, 5}};
+        for(int k = 0; k < 3; ++k) {
+          double l = 0;
+          for(int ii = 0; ii < 3; ++ii) l += 2.0 * M.m3[6 * ii + sym[ii][k]];
+          l += M.m3[6 * k + 0] + M.m3[6 * k + 3] + M.m3[6 * k + 5];
+          M.l3[k] = l;
         }
       }
     }
@@ -225,6 +243,8 @@ private:
   {
     double m1[3] = {0, 0, 0}; // sum s N
     double m2[9] = {0, 0, 0, 0, 0, 0, 0, 0, 0}; // sum s N_a (centroid - c)_b
+    double m3[18] = {};  // sum s N_a C_jk, C the triangle's second moment about c per unit area (jk symmetric: 6)
+    double l3[3] = {0, 0, 0};
   };
   // r = c - q; order 1: m1 . r / |r|^3; order 2: tr(m2) / |r|^3 - 3 r^T m2 r / |r|^5
   static double far_field(const Moments& M, double rx, double ry, double rz, double inv3, double inv5)
@@ -234,7 +254,18 @@ private:
     const double tr = m[0] + m[4] + m[8];
     const double quad = rx * (m[0] * rx + m[1] * ry + m[2] * rz) + ry * (m[3] * rx + m[4] * ry + m[5] * rz) +
                         rz * (m[6] * rx + m[7] * ry + m[8] * rz);
-    return (t1 + tr) * inv3 - 3.0 * quad * inv5;
+    // order 3: (1/2) H_ijk M3_ijk, H_ijk = -3 (d_ij r_k + d_ik r_j + d_jk r_i) / |r|^5 + 15 r_i r_j r_k / |r|^7
+    const double* c3 = M.m3;
+    double cubic = 0;
+    for(int a = 0; a < 3; ++a) {
+      const double* q = c3 + 6 * a;
+      const double qf = q[0] * rx * rx + q[3] * ry * ry + q[5] * rz * rz +
+                        2.0 * (q[1] * rx * ry + q[2] * rx * rz + q[4] * ry * rz);
+      cubic += (a == 0 ? rx : a == 1 ? ry : rz) * qf;
+    }
+    const double lin = M.l3[0] * rx + M.l3[1] * ry + M.l3[2] * rz;
+    const double inv7 = inv5 * inv5 / inv3; // 1/|r|^7
+    return (t1 + tr) * inv3 - 3.0 * quad * inv5 - 1.5 * lin * inv5 + 7.5 * cubic * inv7;
   }
 
   double beta_ = 2.0;

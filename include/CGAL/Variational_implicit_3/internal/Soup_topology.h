@@ -117,6 +117,7 @@ Soup_topology analyze_soup(std::size_t number_of_points, const Coords& coords,
   Union_find corners(3 * nt);
   Union_find boundary_uf(number_of_points);
   std::vector<char> on_boundary(number_of_points, 0);
+  std::vector<char> on_nm_edge(number_of_points, 0);
   std::vector<std::size_t> adj_count(nt + 1, 0);
   struct Link { std::size_t s, t; bool same; };
   std::vector<Link> links;
@@ -142,6 +143,7 @@ Soup_topology analyze_soup(std::size_t number_of_points, const Coords& coords,
       }
     } else {
       ++T.non_manifold_edges;
+      on_nm_edge[recs[i].a] = on_nm_edge[recs[i].b] = 1;
     }
     i = j;
   }
@@ -158,7 +160,7 @@ Soup_topology analyze_soup(std::size_t number_of_points, const Coords& coords,
       std::size_t j = i + 1;
       while(j < vr.size() && vr[j].first == vr[i].first) ++j;
       ++T.vertices;
-      if(j - i > 1) ++T.non_manifold_vertices;
+      if(j - i > 1 && !on_nm_edge[vr[i].first]) ++T.non_manifold_vertices; // not merely on a non-manifold edge
       i = j;
     }
   }
