@@ -1,0 +1,102 @@
+// Copyright (c) 2026 The Variational_implicit_3 developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The options and the report of make_variational_implicit().
+
+#ifndef CGAL_VARIATIONAL_IMPLICIT_3_FITTING_OPTIONS_H
+#define CGAL_VARIATIONAL_IMPLICIT_3_FITTING_OPTIONS_H
+
+#include <CGAL/Variational_implicit_3/read_triangle_soup.h>
+
+#include <cstddef>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Variational_implicit_3 {
+
+/// \ingroup PkgVariationalImplicit3Ref
+/// The figures of one iteration of the fit.
+struct Fitting_iteration
+{
+  std::size_t iteration = 0;    ///< 1, 2, ...
+  std::size_t centers = 0;      ///< centres of the function measured
+  double max_error = 0;         ///< max distance from a surface sample to the zero set (first order, |f|/|∇f|), relative to the diagonal
+  double mean_error = 0;        ///< mean of the same
+  std::size_t sign_errors = 0;  ///< volume samples farther than the tolerance from the mesh where f has the wrong sign
+  double seconds = 0;           ///< wall time since the fit started
+};
+
+/// \ingroup PkgVariationalImplicit3Ref
+/// What `make_variational_implicit()` did.
+struct Fitting_report
+{
+  Mesh_facts input;                          ///< facts of the input mesh
+  double diagonal = 0;                       ///< the input's bounding-box diagonal (user units)
+  std::vector<Fitting_iteration> iterations; ///< one entry per iteration
+  std::size_t centers = 0;                   ///< centres of the result
+  double max_error = 0;                      ///< the result's max error, relative to the diagonal
+  double mean_error = 0;                     ///< the result's mean error, relative to the diagonal
+  std::size_t sign_errors = 0;               ///< the result's sign errors
+  bool converged = false;                    ///< max_error <= tolerance with no sign errors
+  std::string stop_reason;                   ///< "converged", "max_centers", "max_iterations", "time_budget", "callback", "no_admissible_constraints"
+  std::size_t dropped_offsets = 0;           ///< off-surface constraints dropped (could not be placed even after shrinking)
+  bool lu_fallback = false;                  ///< the solver fell back from Cholesky to LU
+  double seconds_oracle = 0;                 ///< building the oracle and querying it
+  double seconds_solve = 0;                  ///< factorizations and solves
+  double seconds_evaluate = 0;               ///< evaluating the function on candidates
+  double seconds_total = 0;                  ///< everything
+};
+
+/// \ingroup PkgVariationalImplicit3Ref
+/// Options of `make_variational_implicit()`, with fluent setters:
+/// `Fitting_options().tolerance(5e-4).max_centers(8000)`. Distances are relative to the input's
+/// bounding-box diagonal.
+class Fitting_options
+{
+public:
+  /// Called after every iteration; return false to stop the fit (the best function so far is kept).
+  typedef std::function<bool(const Fitting_iteration&)> Callback;
+
+  /// Target maximum distance between the input surface and the zero set (default 1e-3).
+  Fitting_options& tolerance(double t) { tolerance_ = t; return *this; }
+  /// The most centres the fit may use (default 16,000: about 2 GB for the dense solver).
+  Fitting_options& max_centers(std::size_t n) { max_centers_ = n; return *this; }
+  /// The most iterations (default 60).
+  Fitting_options& max_iterations(std::size_t n) { max_iterations_ = n; return *this; }
+  /// Wall-time budget in seconds; 0 (default) means none.
+  Fitting_options& time_budget(double s) { time_budget_ = s; return *this; }
+  /// Distance of the off-surface constraints from the surface (default 0.01).
+  Fitting_options& offset(double d) { offset_ = d; return *this; }
+  /// Seed of the random sampling (default 0); the same seed gives the same result.
+  Fitting_options& seed(unsigned long s) { seed_ = s; return *this; }
+  /// Threads for TBB and OpenBLAS together; 0 (default) leaves both as they are.
+  Fitting_options& threads(int n) { threads_ = n; return *this; }
+  /// The per-iteration callback.
+  Fitting_options& callback(Callback c) { callback_ = std::move(c); return *this; }
+
+  double tolerance() const { return tolerance_; }                ///< see the setter
+  std::size_t max_centers() const { return max_centers_; }       ///< see the setter
+  std::size_t max_iterations() const { return max_iterations_; } ///< see the setter
+  double time_budget() const { return time_budget_; }            ///< see the setter
+  double offset() const { return offset_; }                      ///< see the setter
+  unsigned long seed() const { return seed_; }                   ///< see the setter
+  int threads() const { return threads_; }                       ///< see the setter
+  const Callback& callback() const { return callback_; }         ///< see the setter
+
+private:
+  double tolerance_ = 1e-3;
+  std::size_t max_centers_ = 16000;
+  std::size_t max_iterations_ = 60;
+  double time_budget_ = 0;
+  double offset_ = 0.01;
+  unsigned long seed_ = 0;
+  int threads_ = 0;
+  Callback callback_;
+};
+
+} // namespace Variational_implicit_3
+} // namespace CGAL
+
+#endif // CGAL_VARIATIONAL_IMPLICIT_3_FITTING_OPTIONS_H

@@ -1,0 +1,454 @@
+// Copyright (c) 2026 The Variational_implicit_3 developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The fitting loop behind make_variational_implicit(). Everything here works in normalized
+// coordinates u = (x - o) / d (o: the input's bounding-box centre, d: its diagonal), so distances and
+// the tolerance are fractions of the diagonal; the oracle is asked in user coordinates.
+
+#ifndef CGAL_VARIATIONAL_IMPLICIT_3_INTERNAL_FITTING_LOOP_H
+#define CGAL_VARIATIONAL_IMPLICIT_3_INTERNAL_FITTING_LOOP_H
+
+#include <CGAL/Variational_implicit_3/Cubic_rbf_model.h>
+#include <CGAL/Variational_implicit_3/Fitting_options.h>
+#include <CGAL/Variational_implicit_3/exceptions.h>
+#include <CGAL/Variational_implicit_3/internal/Dense_cubic_rbf_solver.h>
+#include <CGAL/Variational_implicit_3/internal/Point_hash_grid.h>
+#include <CGAL/Variational_implicit_3/internal/Surface_sampler.h>
+#include <CGAL/Variational_implicit_3/internal/cubic_kernel_sum.h>
+#include <CGAL/Variational_implicit_3/internal/parallel.h>
+#include <CGAL/Variational_implicit_3/internal/thread_limit.h>
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <numeric>
+#include <random>
+#include <sstream>
+#include <string>
+#include <unistd.h>
+#include <vector>
+
+namespace CGAL {
+namespace Variational_implicit_3 {
+namespace internal {
+
+/// Physical memory in bytes (0 if unknown).
+inline double physical_memory_bytes()
+{
+  const long pages = ::sysconf(_SC_PHYS_PAGES), size = ::sysconf(_SC_PAGE_SIZE);
+  return (pages > 0 && size > 0) ? double(pages) * double(size) : 0.0;
+}
+
+inline void check_fitting_options(const Fitting_options& o)
+{
+  auto bad = [](const std::string& m) { throw Invalid_input_error(m); };
+  if(!(o.tolerance() > 0 && o.tolerance() < 0.5)) bad("the tolerance must lie in (0, 0.5) (a fraction of the diagonal)");
+  if(!(o.offset() > 0 && o.offset() <= 0.25)) bad("the offset must lie in (0, 0.25] (a fraction of the diagonal)");
+  if(o.max_centers() < 40) bad("the centre cap must be at least 40");
+  if(o.max_iterations() < 1) bad("at least one iteration is needed");
+  if(!(o.time_budget() >= 0) || !std::isfinite(o.time_budget())) bad("the time budget must be a non-negative number of seconds");
+  const double need = Dense_cubic_rbf_solver::bytes_for(o.max_centers()) * 1.6;  // factor + copy while growing
+  const double have = physical_memory_bytes();
+  if(have > 0 && need > 0.8 * have) {
+    std::ostringstream s;
+    s.precision(3);
+    s << "a centre cap of " << o.max_centers() << " needs about " << need / 1e9 << " GB for the dense solver; "
+      << "this machine has " << have / 1e9 << " GB (lower --max-centers)";
+    throw Resource_error(s.str());
+  }
+}
+
+/// The function being fitted, evaluated from the solver's current weights (normalized units).
+struct Current_function
+{
+  Cubic_centers_view view;
+  std::array<double, 4> c;
+  Value_and_gradient operator()(const Vec3& u) const
+  {
+    Value_and_gradient g = cubic_sum_and_gradient(view, u[0], u[1], u[2]);
+    g.value += c[0] + c[1] * u[0] + c[2] * u[1] + c[3] * u[2];
+    g.gx += c[1];
+    g.gy += c[2];
+    g.gz += c[3];
+    return g;
+  }
+  double value(const Vec3& u) const
+  {
+    return cubic_sum(view, u[0], u[1], u[2]) + c[0] + c[1] * u[0] + c[2] * u[1] + c[3] * u[2];
+  }
+};
+
+template <class Oracle>
+class Fitting_loop
+{
+  typedef typename Oracle::Point_3 Point_3;
+  typedef std::chrono::steady_clock Clock;
+
+public:
+  Fitting_loop(const Oracle& oracle, const Fitting_options& options, Fitting_report& report)
+    : oracle_(oracle), options_(options), report_(report), start_(Clock::now()), rng_(options.seed())
+  {
+    const CGAL::Bbox_3& b = oracle.bbox();
+    origin_ = {{(b.xmin() + b.xmax()) / 2, (b.ymin() + b.ymax()) / 2, (b.zmin() + b.zmax()) / 2}};
+    diagonal_ = CGAL::to_double(oracle.diagonal());
+    for(const Point_3& p : oracle.points()) points_.push_back(normalize(p));
+  }
+
+  Cubic_rbf_model run()
+  {
+    const Thread_limit limit(options_.threads());
+    report_ = Fitting_report();
+    report_.input = oracle_.facts();
+    report_.diagonal = diagonal_;
+    tol_ = options_.tolerance();
+    delta_ = options_.offset();
+    constraints_grid_ = Point_hash_grid(tol_ / 2);
+
+    const auto t_oracle = Clock::now();
+    Surface_sampler sampler(points_, oracle_.triangles(), oracle_.triangle_signs());
+    sampler_ = &sampler;
+    rim_ = std::make_unique<Point_hash_grid>(rim_radius);
+    for(const Vec3& p : sampler.boundary_points(rim_radius / 4)) rim_->insert(p);
+    seed_constraints();
+    report_.seconds_oracle += seconds_since(t_oracle);
+
+    Cubic_rbf_model best;
+    double best_score = std::numeric_limits<double>::infinity();
+    for(std::size_t it = 1;; ++it) {
+      const auto t_solve = Clock::now();
+      solver_.add_constraints(pending_points_, pending_values_);
+      pending_points_.clear();
+      pending_values_.clear();
+      try {
+        solver_.solve();
+      } catch(const Numerical_error&) {
+        if(it == 1) throw;
+        report_.stop_reason = "numerical_breakdown";
+        break;
+      }
+      report_.lu_fallback = report_.lu_fallback || solver_.statistics().lu_fallback;
+      report_.seconds_solve += seconds_since(t_solve);
+
+      const Current_function f{Cubic_centers_view{solver_.x().data(), solver_.y().data(), solver_.z().data(),
+                                                  solver_.weights().data(), solver_.size()},
+                               solver_.polynomial()};
+      Measurement m = measure(f);
+      Fitting_iteration fi;
+      fi.iteration = it;
+      fi.centers = solver_.size();
+      fi.max_error = m.max_error;
+      fi.mean_error = m.mean_error;
+      fi.sign_errors = m.sign_errors.size();
+      fi.seconds = seconds_since(start_);
+      report_.iterations.push_back(fi);
+
+      // Keep the best function seen: no sign errors first, then the smallest maximum error.
+      const double score = m.max_error + (m.sign_errors.empty() ? 0.0 : 1.0 + double(m.sign_errors.size()));
+      if(score < best_score) {
+        best_score = score;
+        best = model_of(f);
+        report_.max_error = m.max_error;
+        report_.mean_error = m.mean_error;
+        report_.sign_errors = m.sign_errors.size();
+        report_.centers = solver_.size();
+      }
+      if(m.max_error <= tol_ && m.sign_errors.empty()) { report_.converged = true; report_.stop_reason = "converged"; break; }
+      if(options_.callback() && !options_.callback()(fi)) { report_.stop_reason = "callback"; break; }
+      if(it >= options_.max_iterations()) { report_.stop_reason = "max_iterations"; break; }
+      if(options_.time_budget() > 0 && seconds_since(start_) >= options_.time_budget()) { report_.stop_reason = "time_budget"; break; }
+      if(solver_.size() >= options_.max_centers()) { report_.stop_reason = "max_centers"; break; }
+      if(!select_constraints(m)) { report_.stop_reason = "no_admissible_constraints"; break; }
+    }
+    finish(best);
+    report_.seconds_total = seconds_since(start_);
+    return best;
+  }
+
+private:
+  static constexpr double rim_radius = 0.01;  // samples this close to a hole's rim do not count
+
+  struct Candidate
+  {
+    Vec3 p, n;
+    double error = 0, gradient_norm = 0;
+  };
+  struct Measurement
+  {
+    std::vector<Candidate> surface;  // sorted by decreasing error
+    std::vector<std::pair<Vec3, double>> sign_errors;  // point and its exact signed distance
+    double max_error = 0, mean_error = 0;
+  };
+
+  static double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+  Vec3 normalize(const Point_3& p) const
+  {
+    return {{(CGAL::to_double(p.x()) - origin_[0]) / diagonal_, (CGAL::to_double(p.y()) - origin_[1]) / diagonal_,
+             (CGAL::to_double(p.z()) - origin_[2]) / diagonal_}};
+  }
+  Point_3 user(const Vec3& u) const
+  {
+    return Point_3(origin_[0] + diagonal_ * u[0], origin_[1] + diagonal_ * u[1], origin_[2] + diagonal_ * u[2]);
+  }
+  bool near_rim(const Vec3& u) const { return !rim_->empty() && rim_->has_point_within(u, rim_radius); }
+
+  void add_constraint(const Vec3& p, double value)
+  {
+    pending_points_.push_back(p);
+    pending_values_.push_back(value);
+    constraints_grid_.insert(p);
+  }
+
+  // Off-surface constraints at p + side * delta * n (side = +1 outside, -1 inside) for every sample:
+  // the value is the exact signed distance there; the offset is halved (up to three times) while the
+  // offset point's closest surface point is not near p or its side is wrong, then dropped.
+  void add_offsets(const std::vector<Surface_sample>& samples, const std::vector<int>& sides)
+  {
+    std::vector<std::size_t> todo(samples.size());
+    std::iota(todo.begin(), todo.end(), std::size_t(0));
+    double d = delta_;
+    for(int round = 0; round < 4 && !todo.empty(); ++round, d /= 2) {
+      std::vector<Point_3> q;
+      for(std::size_t i : todo) q.push_back(user(add_scaled(samples[i].p, sides[i] * d, samples[i].n)));
+      const auto closest = oracle_.closest_points(q);
+      const auto inside = oracle_.are_inside(q);
+      std::vector<std::size_t> retry;
+      for(std::size_t k = 0; k < todo.size(); ++k) {
+        const std::size_t i = todo[k];
+        const Vec3 u = normalize(q[k]);
+        const Vec3 c = normalize(closest[k].first);
+        const double dist = std::sqrt(squared_distance(u, c));
+        const bool right_side = (inside[k] != 0) == (sides[i] < 0);
+        if(right_side && squared_distance(c, samples[i].p) <= 0.25 * d * d && !constraints_grid_.has_point_within(u, tol_ / 2))
+          add_constraint(u, sides[i] < 0 ? -dist : dist);
+        else
+          retry.push_back(i);
+      }
+      todo.swap(retry);
+    }
+    report_.dropped_offsets += todo.size();
+  }
+
+  // Well-spread surface points (farthest-point sampling of random ones, creases included) with
+  // offsets on both sides.
+  void seed_constraints()
+  {
+    const std::size_t budget = (std::min)(options_.max_centers(), std::size_t(900));
+    const std::size_t k = (std::max)(std::size_t(10), budget / 3);
+    std::vector<Surface_sample> pool = sampler_->random_samples(30 * k, rng_);
+    const std::vector<Surface_sample> creases = sampler_->crease_samples(3 * k, rng_);
+    pool.insert(pool.end(), creases.begin(), creases.end());
+    const std::vector<Surface_sample> seeds = Surface_sampler::farthest_point_subset(pool, k);
+    for(const Surface_sample& s : seeds) add_constraint(s.p, 0.0);
+    std::vector<Surface_sample> both;
+    std::vector<int> sides;
+    for(const Surface_sample& s : seeds) {
+      both.push_back(s);
+      sides.push_back(+1);
+      both.push_back(s);
+      sides.push_back(-1);
+    }
+    add_offsets(both, sides);
+  }
+
+  Measurement measure(const Current_function& f)
+  {
+    const std::size_t N = solver_.size();
+    // Fresh samples every iteration: the constraints were chosen on earlier ones, so the error
+    // measured here is not biased low by them.
+    const auto t_oracle = Clock::now();
+    std::vector<Surface_sample> s = sampler_->random_samples((std::min)(std::max<std::size_t>(20000, 4 * N), std::size_t(80000)), rng_);
+    const auto v = sampler_->vertex_samples(20000, rng_);
+    const auto c = sampler_->crease_samples(sampler_->number_of_crease_edges() > 0 ? 5000 : 0, rng_);
+    s.insert(s.end(), v.begin(), v.end());
+    s.insert(s.end(), c.begin(), c.end());
+    std::vector<Candidate> surface;
+    surface.reserve(s.size());
+    for(const Surface_sample& x : s)
+      if(!near_rim(x.p)) surface.push_back(Candidate{x.p, x.n, 0, 0});
+
+    // Volume samples: uniform in the meshers' bounding sphere, and in a band around the surface.
+    std::vector<Vec3> volume;
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    while(volume.size() < 10000) {
+      const Vec3 p{{u(rng_), u(rng_), u(rng_)}};
+      if(dot(p, p) <= 1) volume.push_back({{p[0] * sphere_radius, p[1] * sphere_radius, p[2] * sphere_radius}});
+    }
+    for(const Surface_sample& x : sampler_->random_samples(10000, rng_)) {
+      const double t = u(rng_) * 3 * delta_;
+      volume.push_back(add_scaled(x.p, t, x.n));
+    }
+    std::vector<Point_3> q;
+    q.reserve(volume.size());
+    for(const Vec3& p : volume) q.push_back(user(p));
+    const auto answers = oracle_.queries(q);
+    report_.seconds_oracle += seconds_since(t_oracle);
+
+    const auto t_eval = Clock::now();
+    parallel_for_ranges(surface.size(), 64, [&](std::size_t b, std::size_t e) {
+      for(std::size_t i = b; i < e; ++i) {
+        const Value_and_gradient g = f(surface[i].p);
+        const double gn = std::sqrt(g.gx * g.gx + g.gy * g.gy + g.gz * g.gz);
+        surface[i].gradient_norm = gn;
+        surface[i].error = std::abs(g.value) / (std::max)(gn, 1e-12);
+      }
+    });
+    std::vector<double> fv(volume.size());
+    parallel_for_ranges(volume.size(), 64, [&](std::size_t b, std::size_t e) {
+      for(std::size_t i = b; i < e; ++i) fv[i] = f.value(volume[i]);
+    });
+    report_.seconds_evaluate += seconds_since(t_eval);
+
+    Measurement m;
+    double sum = 0;
+    for(const Candidate& x : surface) {
+      m.max_error = (std::max)(m.max_error, x.error);
+      sum += x.error;
+    }
+    m.mean_error = surface.empty() ? 0.0 : sum / double(surface.size());
+    for(std::size_t i = 0; i < volume.size(); ++i) {
+      const auto& a = answers[i];
+      const double d = CGAL::to_double(a.distance) / diagonal_;
+      if(d <= tol_ || Oracle::is_ambiguous(a.oriented_winding_number) || near_rim(volume[i])) continue;
+      if((fv[i] < 0) != a.inside) m.sign_errors.emplace_back(volume[i], a.inside ? -d : d);
+    }
+    std::stable_sort(surface.begin(), surface.end(), [](const Candidate& a, const Candidate& b) { return a.error > b.error; });
+    m.surface.swap(surface);
+    return m;
+  }
+
+  // Adds the worst samples as constraints; false if none could be added.
+  bool select_constraints(const Measurement& m)
+  {
+    const std::size_t N = solver_.size();
+    const std::size_t room = options_.max_centers() - N;
+    const std::size_t budget = (std::min)(room, (std::max)(std::size_t(64), std::size_t(0.4 * double(N))));
+    // New points of one batch are kept apart, so that one bulge does not take the whole batch: first
+    // by half the current surface spacing, then (where errors cluster in few places) by half of that,
+    // and so on down to the tolerance. Any constraint is at least tol/2 from every other.
+    const double spacing = std::sqrt(sampler_->area() / double((std::max)(std::size_t(1), N / 2)));
+    std::size_t added = 0;
+    std::vector<Surface_sample> offset_at;
+    std::vector<int> offset_side;
+    std::vector<char> taken(m.surface.size(), 0);
+    for(double radius = (std::max)(tol_, 0.5 * spacing);; radius /= 2) {
+      radius = (std::max)(radius, tol_);
+      Point_hash_grid batch(radius);
+      for(const Vec3& p : pending_points_) batch.insert(p);
+      auto admissible = [&](const Vec3& p) {
+        return !constraints_grid_.has_point_within(p, tol_ / 2) && !batch.has_point_within(p, radius);
+      };
+      for(const auto& [p, d] : m.sign_errors) {  // wrongly signed volume points get their exact value
+        if(added >= budget / 4) break;
+        if(!admissible(p)) continue;
+        batch.insert(p);
+        add_constraint(p, d);
+        ++added;
+      }
+      for(std::size_t i = 0; i < m.surface.size(); ++i) {
+        const Candidate& c = m.surface[i];
+        if(c.error <= tol_ || added >= budget) break;
+        if(taken[i] || !admissible(c.p)) continue;
+        taken[i] = 1;
+        batch.insert(c.p);
+        add_constraint(c.p, 0.0);
+        ++added;
+        if(!(c.gradient_norm >= 0.7 && c.gradient_norm <= 1.4) && added < budget) {
+          offset_at.push_back(Surface_sample{c.p, c.n});
+          offset_side.push_back(+1);
+          ++added;
+        }
+      }
+      if(added >= budget / 2 || radius <= tol_) break;
+    }
+    const auto t_oracle = Clock::now();
+    add_offsets(offset_at, offset_side);
+    report_.seconds_oracle += seconds_since(t_oracle);
+    return !pending_points_.empty();
+  }
+
+  Cubic_rbf_model model_of(const Current_function& f) const
+  {
+    Cubic_rbf_model m;
+    m.origin = origin_;
+    m.scale = diagonal_;
+    m.cx = solver_.x();
+    m.cy = solver_.y();
+    m.cz = solver_.z();
+    m.weights = solver_.weights();
+    m.polynomial = f.c;
+    return m;
+  }
+
+  // The bounding sphere, the reached tolerance, and one inner point per component of the input.
+  void finish(Cubic_rbf_model& m)
+  {
+    m.bounding_sphere = {{origin_[0], origin_[1], origin_[2], sphere_radius * diagonal_}};
+    m.tolerance = report_.max_error;
+    const Cubic_centers_view view{m.cx.data(), m.cy.data(), m.cz.data(), m.weights.data(), m.size()};
+    const Current_function f{view, m.polynomial};
+    const auto& tris = oracle_.triangles();
+    const auto& signs = oracle_.triangle_signs();
+    std::vector<std::vector<std::size_t>> by_component(oracle_.number_of_components());
+    for(std::size_t t = 0; t < tris.size(); ++t) by_component[oracle_.component(t)].push_back(t);
+    for(const auto& faces : by_component) {
+      if(faces.empty()) continue;
+      double best = 0;
+      Vec3 best_point{{0, 0, 0}};
+      const std::size_t step = (std::max)(std::size_t(1), faces.size() / 64);
+      for(std::size_t k = 0; k < faces.size(); k += step) {
+        const auto& t = tris[faces[k]];
+        const Vec3 &a = points_[t[0]], &b = points_[t[1]], &c = points_[t[2]];
+        Vec3 n = cross(sub(b, a), sub(c, a));
+        const double len = norm(n);
+        if(!(len > 0)) continue;
+        for(double& x : n) x *= signs[faces[k]] / len;
+        const Vec3 centre{{(a[0] + b[0] + c[0]) / 3, (a[1] + b[1] + c[1]) / 3, (a[2] + b[2] + c[2]) / 3}};
+        for(double depth : {delta_, delta_ / 4, 4 * tol_, tol_}) {
+          const Vec3 p = add_scaled(centre, -depth, n);
+          const double v = f.value(p);
+          if(v < best) { best = v; best_point = p; }
+        }
+      }
+      if(best < 0) {
+        const Point_3 p = user(best_point);
+        m.inner_points.push_back({{CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())}});
+      }
+    }
+  }
+
+  // The meshers' bounding sphere: the box's circumsphere with a 10% margin (normalized radius).
+  static constexpr double sphere_radius = 0.55;
+
+  const Oracle& oracle_;
+  const Fitting_options& options_;
+  Fitting_report& report_;
+  Clock::time_point start_;
+  std::mt19937_64 rng_;
+  std::array<double, 3> origin_{{0, 0, 0}};
+  double diagonal_ = 1;
+  std::vector<Vec3> points_;
+  double tol_ = 1e-3, delta_ = 1e-2;
+  const Surface_sampler* sampler_ = nullptr;
+  std::unique_ptr<Point_hash_grid> rim_;
+  Point_hash_grid constraints_grid_{1e-3};
+  Dense_cubic_rbf_solver solver_;
+  std::vector<Vec3> pending_points_;
+  std::vector<double> pending_values_;
+};
+
+/// Runs the fitting loop; see make_variational_implicit().
+template <class Oracle>
+Cubic_rbf_model fit_cubic_rbf(const Oracle& oracle, const Fitting_options& options, Fitting_report& report)
+{
+  check_fitting_options(options);
+  Fitting_loop<Oracle> loop(oracle, options, report);
+  return loop.run();
+}
+
+} // namespace internal
+} // namespace Variational_implicit_3
+} // namespace CGAL
+
+#endif // CGAL_VARIATIONAL_IMPLICIT_3_INTERNAL_FITTING_LOOP_H

@@ -1,0 +1,102 @@
+// Copyright (c) 2026 The Variational_implicit_3 developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// make_variational_implicit(): a polygonal mesh to a variational implicit function by the iteration
+// of Yngve & Turk (2002), with an AABB-tree / winding-number oracle in place of their voxel grid.
+
+#ifndef CGAL_MAKE_VARIATIONAL_IMPLICIT_H
+#define CGAL_MAKE_VARIATIONAL_IMPLICIT_H
+
+#include <CGAL/Variational_implicit_3/Fitting_options.h>
+#include <CGAL/Variational_implicit_3/Mesh_oracle_3.h>
+#include <CGAL/Variational_implicit_3/exceptions.h>
+#include <CGAL/Variational_implicit_3/internal/Fitting_loop.h>
+#include <CGAL/Variational_implicit_function_3.h>
+
+#include <CGAL/Named_function_parameters.h>
+#include <CGAL/boost/graph/named_params_helper.h>
+
+#include <chrono>
+#include <type_traits>
+
+namespace CGAL {
+namespace Variational_implicit_3 {
+namespace internal {
+
+// Keeps the FaceGraph overload out of overload resolution for oracles.
+template <class T>
+struct Is_mesh_oracle : std::false_type {};
+template <class M, class G>
+struct Is_mesh_oracle<Mesh_oracle_3<M, G>> : std::true_type {};
+
+} // namespace internal
+} // namespace Variational_implicit_3
+
+/// \ingroup PkgVariationalImplicit3Ref
+///
+/// Fits a variational implicit function to the surface known by `oracle`: the zero set follows the
+/// surface to within `options.tolerance()` of its bounding-box diagonal where the centre cap allows,
+/// f is negative inside (as the oracle's winding number decides) and approximates the signed distance
+/// near the surface, in the input's units.
+///
+/// The loop (Yngve & Turk 2002, Section 5): well-spread surface constraints (value 0) with
+/// off-surface constraints at ±offset along the normal (value: the exact signed distance there,
+/// the offset halved where the offset point's closest surface point is not its own); solve; measure
+/// on fresh samples each iteration — dense random surface points, mesh vertices and points on sharp
+/// creases (distance to the zero set |f|/|∇f|), and volume points across the meshers' bounding sphere
+/// and in a band around the surface (sign of f against the oracle) — then add the worst surface
+/// points (and an offset where |∇f| leaves [0.7, 1.4], and the wrongly signed volume points with
+/// their exact signed distance), kept apart by a minimum spacing, about 40% more constraints per
+/// iteration, and solve again by extending the factorization. Stops when the measured maximum error
+/// is within the tolerance with no sign errors, or at a cap; the report says which. Samples within
+/// 1% of the diagonal of a hole's rim, and volume samples whose winding number is ambiguous, do not
+/// count: an open surface cannot be followed across its holes.
+///
+/// \param report if not null, receives per-iteration figures and the outcome.
+/// \throws Variational_implicit_3::Invalid_input_error for options out of range.
+/// \throws Variational_implicit_3::Resource_error if `options.max_centers()` would need more memory
+///         than the machine has (the message gives the estimate).
+template <class TriangleMesh, class Gt>
+Variational_implicit_function_3<Gt>
+make_variational_implicit(const Variational_implicit_3::Mesh_oracle_3<TriangleMesh, Gt>& oracle,
+                          const Variational_implicit_3::Fitting_options& options = Variational_implicit_3::Fitting_options(),
+                          Variational_implicit_3::Fitting_report* report = nullptr)
+{
+  Variational_implicit_3::Fitting_report local;
+  Variational_implicit_3::Fitting_report& r = report ? *report : local;
+  return Variational_implicit_function_3<Gt>(Variational_implicit_3::internal::fit_cubic_rbf(oracle, options, r));
+}
+
+/// \ingroup PkgVariationalImplicit3Ref
+///
+/// Fits a variational implicit function to a triangle mesh given as a `FaceGraph` (`Surface_mesh`,
+/// `Polyhedron_3`, ...); faces of any degree are triangulated. See the oracle overload for the method.
+///
+/// \tparam FaceGraph a model of `FaceGraph`
+/// \param np optional named parameters: `vertex_point_map` (default `get(CGAL::vertex_point, mesh)`)
+/// \throws Variational_implicit_3::Invalid_input_error for a mesh without usable faces,
+///         non-finite coordinates or a flat mesh, and for options out of range.
+/// \throws Variational_implicit_3::Resource_error see the oracle overload.
+template <class FaceGraph, class NamedParameters = CGAL::parameters::Default_named_parameters,
+          class = std::enable_if_t<!Variational_implicit_3::internal::Is_mesh_oracle<FaceGraph>::value>>
+Variational_implicit_function_3<typename Variational_implicit_3::internal::Oracle_default_traits<FaceGraph>::type>
+make_variational_implicit(const FaceGraph& mesh,
+                          const Variational_implicit_3::Fitting_options& options = Variational_implicit_3::Fitting_options(),
+                          Variational_implicit_3::Fitting_report* report = nullptr,
+                          const NamedParameters& np = CGAL::parameters::default_values())
+{
+  typedef typename Variational_implicit_3::internal::Oracle_default_traits<FaceGraph>::type Gt;
+  const auto start = std::chrono::steady_clock::now();
+  const Variational_implicit_3::Mesh_oracle_3<Variational_implicit_3::Triangle_soup<Gt>, Gt> oracle(mesh, np);
+  const double build = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  Variational_implicit_3::Fitting_report local;
+  Variational_implicit_3::Fitting_report& r = report ? *report : local;
+  auto f = make_variational_implicit(oracle, options, &r);
+  r.seconds_oracle += build;
+  r.seconds_total += build;
+  return f;
+}
+
+} // namespace CGAL
+
+#endif // CGAL_MAKE_VARIATIONAL_IMPLICIT_H

@@ -1,0 +1,124 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// varimp fit MESH -o MODEL.vif: a mesh to a variational implicit function (Yngve & Turk 2002).
+#include "cli.h"
+#include "command.h"
+#include "json.h"
+#include "mesh_output.h"
+#include "output_file.h"
+
+#include <CGAL/Variational_implicit_3/IO.h>
+#include <CGAL/Variational_implicit_3/Mesh_oracle_3.h>
+#include <CGAL/Variational_implicit_3/read_triangle_soup.h>
+#include <CGAL/make_variational_implicit.h>
+
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <unistd.h>
+
+namespace {
+
+namespace VI = CGAL::Variational_implicit_3;
+typedef varimp::Kernel K;
+
+void write_report(const std::string& path, const VI::Fitting_report& r, double mesh_seconds, double total_seconds)
+{
+  using varimp::json_number;
+  using varimp::json_string;
+  varimp::write_atomically(path, [&](const std::string& tmp) {
+    std::ofstream os(tmp);
+    const auto& in = r.input;
+    os << "{\n  \"input\": {\"vertices\": " << in.vertices << ", \"faces\": " << in.faces
+       << ", \"closed\": " << (in.closed ? "true" : "false") << ", \"components\": " << in.components
+       << ", \"boundary_loops\": " << in.boundary_loops << ", \"non_manifold_edges\": " << in.non_manifold_edges
+       << ", \"orientation\": " << json_string(VI::to_string(in.orientation))
+       << ", \"diagonal\": " << json_number(r.diagonal) << "},\n  \"iterations\": [";
+    for(std::size_t i = 0; i < r.iterations.size(); ++i) {
+      const auto& it = r.iterations[i];
+      os << (i ? ",\n    " : "\n    ") << "{\"iteration\": " << it.iteration << ", \"centers\": " << it.centers
+         << ", \"max_error\": " << json_number(it.max_error) << ", \"mean_error\": " << json_number(it.mean_error)
+         << ", \"sign_errors\": " << it.sign_errors << ", \"seconds\": " << json_number(it.seconds) << "}";
+    }
+    os << "\n  ],\n  \"centers\": " << r.centers << ",\n  \"max_error\": " << json_number(r.max_error)
+       << ",\n  \"mean_error\": " << json_number(r.mean_error) << ",\n  \"sign_errors\": " << r.sign_errors
+       << ",\n  \"converged\": " << (r.converged ? "true" : "false")
+       << ",\n  \"stop_reason\": " << json_string(r.stop_reason)
+       << ",\n  \"dropped_offsets\": " << r.dropped_offsets
+       << ",\n  \"seconds\": {\"oracle\": " << json_number(r.seconds_oracle) << ", \"solve\": " << json_number(r.seconds_solve)
+       << ", \"evaluate\": " << json_number(r.seconds_evaluate) << ", \"mesh\": " << json_number(mesh_seconds)
+       << ", \"total\": " << json_number(total_seconds) << "}\n}\n";
+    if(!os) throw VI::IO_error("cannot write report '" + path + "'");
+  });
+}
+
+int run(const std::vector<std::string>& args)
+{
+  std::map<std::string, int> valued{{"-o", 1},        {"--tolerance", 1}, {"--max-centers", 1}, {"--max-iterations", 1},
+                                    {"--time-budget", 1}, {"--offset", 1}, {"--seed", 1},       {"--threads", 1},
+                                    {"--report", 1},  {"--mesh", 1},      {"--montage", 1}};
+  valued.insert(varimp::meshing_flags().begin(), varimp::meshing_flags().end());
+  const varimp::Arguments a(args, valued, {"--require-convergence", "--quiet"});
+  a.expect_positional(1, "one MESH file");
+  if(!a.has("-o")) throw varimp::Usage_error("the output model needs -o MODEL.vif");
+  if(a.has("--montage")) throw varimp::Usage_error("--montage is not available in this build yet");
+  const auto start = std::chrono::steady_clock::now();
+
+  VI::Fitting_options o;
+  o.tolerance(a.real("--tolerance", 1e-3));
+  const long max_centers = a.integer("--max-centers", 16000), max_iterations = a.integer("--max-iterations", 60);
+  if(max_centers <= 0 || max_iterations <= 0) throw varimp::Usage_error("--max-centers and --max-iterations must be positive");
+  o.max_centers(std::size_t(max_centers)).max_iterations(std::size_t(max_iterations));
+  o.time_budget(a.real("--time-budget", 0)).offset(a.real("--offset", 0.01));
+  const long seed = a.integer("--seed", 0), threads = a.integer("--threads", 0);
+  if(seed < 0 || threads < 0) throw varimp::Usage_error("--seed and --threads must not be negative");
+  o.seed(static_cast<unsigned long>(seed)).threads(int(threads));
+  VI::internal::check_fitting_options(o);  // refuse bad options before reading a large mesh
+
+  const bool quiet = a.has("--quiet"), bar = !quiet && ::isatty(2);
+  o.callback([&](const VI::Fitting_iteration& it) {
+    if(bar) {
+      std::fprintf(stderr, "\r  iteration %3zu  centres %6zu  max error %.2e (target %.1e)  sign errors %zu  %.1f s   ",
+                   it.iteration, it.centers, it.max_error, o.tolerance(), it.sign_errors, it.seconds);
+      std::fflush(stderr);
+    }
+    return true;
+  });
+
+  const VI::Triangle_soup<K> soup = VI::read_triangle_soup<K>(a.positional()[0]);
+  if(!quiet) std::cerr << a.positional()[0] << ": " << soup.facts.summary() << "\n";
+  const auto t_oracle = std::chrono::steady_clock::now();
+  const VI::Mesh_oracle_3<VI::Triangle_soup<K>, K> oracle(soup);
+  const double oracle_build = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_oracle).count();
+
+  VI::Fitting_report report;
+  const CGAL::Variational_implicit_function_3<K> f = CGAL::make_variational_implicit(oracle, o, &report);
+  report.seconds_oracle += oracle_build;
+  if(bar) std::fputc('\n', stderr);
+  varimp::write_atomically(a.text("-o"), [&](const std::string& tmp) { VI::write_VIF(tmp, f); });
+
+  double mesh_seconds = 0;
+  if(a.has("--mesh")) {
+    const auto t_mesh = std::chrono::steady_clock::now();
+    varimp::Mesh mesh;
+    VI::mesh_implicit_surface(f, mesh, varimp::meshing_options(a, report.diagonal));
+    varimp::write_mesh(a.text("--mesh"), mesh);
+    mesh_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_mesh).count();
+  }
+  const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if(a.has("--report")) write_report(a.text("--report"), report, mesh_seconds, total);
+  if(!quiet)
+    std::cerr << (report.converged ? "converged" : "not converged (" + report.stop_reason + ")") << ": " << report.centers
+              << " centres, max error " << report.max_error << " of the diagonal (target " << o.tolerance() << "), "
+              << report.sign_errors << " sign errors, " << total << " s\n";
+  return (a.has("--require-convergence") && !report.converged) ? 3 : 0;
+}
+
+const varimp::Register_command reg("fit",
+  {"  varimp fit MESH -o MODEL.vif [--tolerance REL] [--max-centers N] [--max-iterations K] [--time-budget SEC]\n"
+   "             [--offset REL] [--seed S] [--threads T] [--require-convergence] [--report REPORT.json]\n"
+   "             [--mesh OUT_MESH [--facet-distance REL] [--facet-size REL] [--angle DEG]] [--quiet]\n"
+   "      fit a variational implicit surface to a mesh (exit 3 with --require-convergence if not converged)",
+   run});
+
+} // namespace
