@@ -43,6 +43,7 @@
 
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <cmath>
 #include <cstddef>
 #include <limits>
@@ -53,6 +54,118 @@ namespace CGAL {
 namespace Variational_implicit_3 {
 namespace internal {
 
+// The reduced matrix's entries are filled a column at a time (contiguous in the column-major factor;
+// a row at a time strides by the leading dimension and thrashes the TLB at large N). For column s
+// and rows r, with the non-base points' data as structure-of-arrays,
+//
+//     B_rs = phi(x_r, x_s) - lambda_s . a_r + lambda_r . (t_s - a_s).
+//
+// As in cubic_kernel_sum.h, GCC vectorizes neither the sqrt nor this loop as written, so the
+// AVX-512 and AVX2 loops use intrinsics and are chosen once at run time.
+struct Reduced_rows
+{
+  const double* x;
+  const double* y;
+  const double* z;
+  const double* l[4];  // lambda_r, one array per component
+  const double* a[4];  // a_r
+};
+
+struct Reduced_column
+{
+  double x, y, z;
+  double l[4];  // lambda_s
+  double d[4];  // t_s - a_s
+};
+
+inline double reduced_entry_scalar(const Reduced_rows& R, std::size_t r, const Reduced_column& c)
+{
+  const double dx = R.x[r] - c.x, dy = R.y[r] - c.y, dz = R.z[r] - c.z;
+  const double d2 = dx * dx + dy * dy + dz * dz;
+  const double u = c.l[0] * R.a[0][r] + c.l[1] * R.a[1][r] + c.l[2] * R.a[2][r] + c.l[3] * R.a[3][r];
+  const double v = R.l[0][r] * c.d[0] + R.l[1][r] * c.d[1] + R.l[2][r] * c.d[2] + R.l[3][r] * c.d[3];
+  return d2 * std::sqrt(d2) - u + v;
+}
+
+inline void reduced_column_plain(const Reduced_rows& R, std::size_t begin, std::size_t end, const Reduced_column& c,
+                                 double* out)
+{
+  for(std::size_t r = begin; r < end; ++r) out[r - begin] = reduced_entry_scalar(R, r, c);
+}
+
+#ifdef CGAL_VARIATIONAL_IMPLICIT_3_X86_SIMD
+__attribute__((target("avx512f"))) inline void reduced_column_avx512(const Reduced_rows& R, std::size_t begin,
+                                                                     std::size_t end, const Reduced_column& c,
+                                                                     double* out)
+{
+  const __m512d cx = _mm512_set1_pd(c.x), cy = _mm512_set1_pd(c.y), cz = _mm512_set1_pd(c.z);
+  __m512d cl[4], cd[4];
+  for(int k = 0; k < 4; ++k) {
+    cl[k] = _mm512_set1_pd(c.l[k]);
+    cd[k] = _mm512_set1_pd(c.d[k]);
+  }
+  std::size_t r = begin;
+  for(; r + 8 <= end; r += 8) {
+    const __m512d dx = _mm512_sub_pd(_mm512_loadu_pd(R.x + r), cx);
+    const __m512d dy = _mm512_sub_pd(_mm512_loadu_pd(R.y + r), cy);
+    const __m512d dz = _mm512_sub_pd(_mm512_loadu_pd(R.z + r), cz);
+    const __m512d d2 = _mm512_fmadd_pd(dz, dz, _mm512_fmadd_pd(dy, dy, _mm512_mul_pd(dx, dx)));
+    __m512d u = _mm512_mul_pd(cl[0], _mm512_loadu_pd(R.a[0] + r));
+    __m512d v = _mm512_mul_pd(cd[0], _mm512_loadu_pd(R.l[0] + r));
+    for(int k = 1; k < 4; ++k) {
+      u = _mm512_fmadd_pd(cl[k], _mm512_loadu_pd(R.a[k] + r), u);
+      v = _mm512_fmadd_pd(cd[k], _mm512_loadu_pd(R.l[k] + r), v);
+    }
+    const __m512d phi = _mm512_mul_pd(d2, _mm512_sqrt_pd(d2));
+    _mm512_storeu_pd(out + (r - begin), _mm512_add_pd(_mm512_sub_pd(phi, u), v));
+  }
+  for(; r < end; ++r) out[r - begin] = reduced_entry_scalar(R, r, c);
+}
+
+__attribute__((target("avx2,fma"))) inline void reduced_column_avx2(const Reduced_rows& R, std::size_t begin,
+                                                                    std::size_t end, const Reduced_column& c,
+                                                                    double* out)
+{
+  const __m256d cx = _mm256_set1_pd(c.x), cy = _mm256_set1_pd(c.y), cz = _mm256_set1_pd(c.z);
+  __m256d cl[4], cd[4];
+  for(int k = 0; k < 4; ++k) {
+    cl[k] = _mm256_set1_pd(c.l[k]);
+    cd[k] = _mm256_set1_pd(c.d[k]);
+  }
+  std::size_t r = begin;
+  for(; r + 4 <= end; r += 4) {
+    const __m256d dx = _mm256_sub_pd(_mm256_loadu_pd(R.x + r), cx);
+    const __m256d dy = _mm256_sub_pd(_mm256_loadu_pd(R.y + r), cy);
+    const __m256d dz = _mm256_sub_pd(_mm256_loadu_pd(R.z + r), cz);
+    const __m256d d2 = _mm256_fmadd_pd(dz, dz, _mm256_fmadd_pd(dy, dy, _mm256_mul_pd(dx, dx)));
+    __m256d u = _mm256_mul_pd(cl[0], _mm256_loadu_pd(R.a[0] + r));
+    __m256d v = _mm256_mul_pd(cd[0], _mm256_loadu_pd(R.l[0] + r));
+    for(int k = 1; k < 4; ++k) {
+      u = _mm256_fmadd_pd(cl[k], _mm256_loadu_pd(R.a[k] + r), u);
+      v = _mm256_fmadd_pd(cd[k], _mm256_loadu_pd(R.l[k] + r), v);
+    }
+    const __m256d phi = _mm256_mul_pd(d2, _mm256_sqrt_pd(d2));
+    _mm256_storeu_pd(out + (r - begin), _mm256_add_pd(_mm256_sub_pd(phi, u), v));
+  }
+  for(; r < end; ++r) out[r - begin] = reduced_entry_scalar(R, r, c);
+}
+#endif
+
+typedef void (*Reduced_column_kernel)(const Reduced_rows&, std::size_t, std::size_t, const Reduced_column&, double*);
+
+inline Reduced_column_kernel reduced_column_kernel()
+{
+  static const Reduced_column_kernel k = [] {
+#ifdef CGAL_VARIATIONAL_IMPLICIT_3_X86_SIMD
+    __builtin_cpu_init();
+    if(__builtin_cpu_supports("avx512f")) return Reduced_column_kernel(&reduced_column_avx512);
+    if(__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma")) return Reduced_column_kernel(&reduced_column_avx2);
+#endif
+    return Reduced_column_kernel(&reduced_column_plain);
+  }();
+  return k;
+}
+
 class Dense_cubic_rbf_solver
 {
 public:
@@ -62,6 +175,10 @@ public:
     std::size_t refinement_steps = 0;
     bool lu_fallback = false;      ///< the full-system LU was used (Cholesky broke down at some point)
     double max_residual = 0;       ///< max_i |h_i - f(x_i)| after refinement, normalized units
+    // Wall-clock split of the last solve (for benchmarks), seconds.
+    double seconds_assembly = 0;       ///< filling the new rows of the reduced (or full, for LU) matrix
+    double seconds_factorization = 0;  ///< TRSM + SYRK + POTRF of the extension (or the LU)
+    double seconds_refinement = 0;     ///< triangular solves, polynomial and iterative refinement
   };
 
   /// Appends constraints (normalized coordinates, values in normalized units). They take effect at
@@ -94,15 +211,19 @@ public:
     if(!has_base_) choose_base();
     for(std::size_t i = nonbase_.size() + 4; i < N; ++i) append_nonbase(i);
 
+    seconds_assembly_ = seconds_factorization_ = 0;
     if(!use_lu_ && !extend_cholesky()) use_lu_ = true;
     if(use_lu_) factor_lu();
 
+    const auto t_refine = Clock::now();
     std::vector<double> rhs = h_;
     std::vector<double> w(N, 0.0), dw;
     std::array<double, 4> c{{0, 0, 0, 0}}, dc;
     solve_with_factor(rhs, w, c);
     stats_ = Statistics();
     stats_.lu_fallback = use_lu_;
+    stats_.seconds_assembly = seconds_assembly_;
+    stats_.seconds_factorization = seconds_factorization_;
     // Iterative refinement against the full system.
     double hmax = 0;
     for(double v : h_) hmax = (std::max)(hmax, std::abs(v));
@@ -123,6 +244,7 @@ public:
       ++stats_.refinement_steps;
     }
     stats_.max_residual = best;
+    stats_.seconds_refinement = seconds_since(t_refine);
     weights_.swap(w);
     polynomial_ = c;
   }
@@ -137,6 +259,12 @@ public:
   const std::vector<double>& z() const { return z_; }
 
 private:
+  typedef std::chrono::steady_clock Clock;
+  static double seconds_since(Clock::time_point t)
+  {
+    return std::chrono::duration<double>(Clock::now() - t).count();
+  }
+
   static double phi(double ax, double ay, double az, double bx, double by, double bz)
   {
     const double dx = ax - bx, dy = ay - by, dz = az - bz;
@@ -195,14 +323,32 @@ private:
     Eigen::Vector4d a;
     for(int k = 0; k < 4; ++k) a[k] = phi(i, base_[k]);
     lambda_.push_back(lambda);
-    a_.push_back(a);
-    t_.push_back(Abb_ * lambda);
+    const Eigen::Vector4d t = Abb_ * lambda;
+    nbx_.push_back(x_[i]);
+    nby_.push_back(y_[i]);
+    nbz_.push_back(z_[i]);
+    for(int k = 0; k < 4; ++k) {
+      nbl_[k].push_back(lambda[k]);
+      nba_[k].push_back(a[k]);
+      nbd_[k].push_back(t[k] - a[k]);
+    }
   }
 
-  double reduced_entry(std::size_t r, std::size_t s) const  // rows/columns index nonbase_
+  // Fills column s of the reduced matrix, rows [begin, end) (indices into nonbase_), into out.
+  void reduced_column(std::size_t s, std::size_t begin, std::size_t end, double* out) const
   {
-    return phi(nonbase_[r], nonbase_[s]) - lambda_[s].dot(a_[r]) - lambda_[r].dot(a_[s]) +
-           lambda_[r].dot(t_[s]);
+    const Reduced_rows R{nbx_.data(), nby_.data(), nbz_.data(),
+                         {nbl_[0].data(), nbl_[1].data(), nbl_[2].data(), nbl_[3].data()},
+                         {nba_[0].data(), nba_[1].data(), nba_[2].data(), nba_[3].data()}};
+    Reduced_column c;
+    c.x = nbx_[s];
+    c.y = nby_[s];
+    c.z = nbz_[s];
+    for(int k = 0; k < 4; ++k) {
+      c.l[k] = nbl_[k][s];
+      c.d[k] = nbd_[k][s];
+    }
+    reduced_column_kernel()(R, begin, end, c, out);
   }
 
   // Extends L from `factored_` rows to all non-base points. False if Cholesky breaks down.
@@ -211,21 +357,32 @@ private:
     const Eigen::Index n_old = Eigen::Index(factored_), n = Eigen::Index(nonbase_.size());
     if(n == n_old) return true;
     const Eigen::Index k = n - n_old;
-    L_.conservativeResize(n, n);
-    parallel_for_ranges(std::size_t(k), 16, [&](std::size_t rb, std::size_t re) {
-      for(std::size_t r = rb; r < re; ++r) {
-        const Eigen::Index row = n_old + Eigen::Index(r);
-        for(Eigen::Index s = 0; s <= row; ++s) L_(row, s) = reduced_entry(std::size_t(row), std::size_t(s));
+    const auto t_assembly = Clock::now();
+    if(n_old == 0)
+      L_.resize(n, n);  // nothing to keep: no copy
+    else
+      L_.conservativeResize(n, n);
+    // The new rows' lower-triangular part, column by column: rows [max(n_old, s), n) of column s.
+    parallel_for_ranges(std::size_t(n), 16, [&](std::size_t sb, std::size_t se) {
+      for(std::size_t s = sb; s < se; ++s) {
+        const std::size_t begin = (std::max)(std::size_t(n_old), s);
+        reduced_column(s, begin, std::size_t(n), &L_(Eigen::Index(begin), Eigen::Index(s)));
       }
     });
+    seconds_assembly_ += seconds_since(t_assembly);
+    const auto t_factor = Clock::now();
     if(n_old > 0) {
       auto L21 = L_.block(n_old, 0, k, n_old);
       L_.topLeftCorner(n_old, n_old).transpose().triangularView<Eigen::Upper>().solveInPlace<Eigen::OnTheRight>(L21);
       L_.block(n_old, n_old, k, k).selfadjointView<Eigen::Lower>().rankUpdate(L21, -1.0);
     }
+    // The in-place blocked Cholesky that Eigen::LLT calls (LAPACKE dpotrf when EIGEN_USE_LAPACKE is
+    // defined), without LLT's extra pass for the matrix's L1 norm: that pass reads rows of a
+    // column-major matrix (strided) and costs a sizeable fraction of POTRF at large N.
     Eigen::Ref<Eigen::MatrixXd> L22 = L_.block(n_old, n_old, k, k);
-    Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>, Eigen::Lower> llt(L22);
-    if(llt.info() != Eigen::Success) {
+    const Eigen::Index failed = Eigen::internal::llt_inplace<double, Eigen::Lower>::blocked(L22);
+    seconds_factorization_ += seconds_since(t_factor);
+    if(failed != -1) {
       L_.resize(0, 0);
       factored_ = 0;
       return false;
@@ -238,6 +395,7 @@ private:
   {
     const std::size_t N = size();
     if(lu_size_ == N) return;
+    const auto t_assembly = Clock::now();
     Eigen::MatrixXd K(N + 4, N + 4);
     parallel_for_ranges(N, 16, [&](std::size_t b, std::size_t e) {
       for(std::size_t i = b; i < e; ++i)
@@ -248,7 +406,10 @@ private:
       for(int k = 0; k < 4; ++k) K(Eigen::Index(i), Eigen::Index(N) + k) = K(Eigen::Index(N) + k, Eigen::Index(i)) = p[k];
     }
     K.bottomRightCorner(4, 4).setZero();
+    seconds_assembly_ += seconds_since(t_assembly);
+    const auto t_factor = Clock::now();
     lu_.compute(K);
+    seconds_factorization_ += seconds_since(t_factor);
     const double rcond = lu_.rcond();
     if(!(rcond > 1e-300) || !std::isfinite(rcond))
       throw Numerical_error("the interpolation system is numerically singular (coincident points?)");
@@ -312,7 +473,11 @@ private:
   std::array<std::size_t, 4> base_{{0, 0, 0, 0}};
   Eigen::Matrix4d Minv_, Abb_;
   std::vector<std::size_t> nonbase_;
-  std::vector<Eigen::Vector4d> lambda_, a_, t_;
+  std::vector<Eigen::Vector4d> lambda_;
+  // The non-base points as structure-of-arrays, for the reduced matrix's assembly: coordinates,
+  // lambda_r, a_r and t_r - a_r (t_r = A_bb lambda_r).
+  std::vector<double> nbx_, nby_, nbz_;
+  std::array<std::vector<double>, 4> nbl_, nba_, nbd_;
   Eigen::MatrixXd L_;            // lower Cholesky factor of B over nonbase_[0, factored_)
   std::size_t factored_ = 0;
   bool use_lu_ = false;
@@ -321,6 +486,7 @@ private:
   std::vector<double> weights_;
   std::array<double, 4> polynomial_{{0, 0, 0, 0}};
   Statistics stats_;
+  double seconds_assembly_ = 0, seconds_factorization_ = 0;
 };
 
 } // namespace internal
