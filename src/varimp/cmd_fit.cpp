@@ -86,10 +86,10 @@ int run(const std::vector<std::string>& args)
   });
 
   const VI::Triangle_soup<K> soup = VI::read_triangle_soup<K>(a.positional()[0]);
-  if(!quiet) std::cerr << a.positional()[0] << ": " << soup.facts.summary() << "\n";
   const auto t_oracle = std::chrono::steady_clock::now();
   const VI::Mesh_oracle_3<VI::Triangle_soup<K>, K> oracle(soup);
   const double oracle_build = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_oracle).count();
+  if(!quiet) std::cerr << a.positional()[0] << ": " << soup.facts.summary() << "\n";
 
   VI::Fitting_report report;
   const CGAL::Variational_implicit_function_3<K> f = CGAL::make_variational_implicit(oracle, o, &report);

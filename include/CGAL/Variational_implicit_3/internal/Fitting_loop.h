@@ -167,6 +167,10 @@ public:
 
 private:
   static constexpr double rim_radius = 0.01;  // samples this close to a hole's rim do not count
+  // Samples above this fraction of the tolerance are candidates for new constraints: the maximum
+  // over fresh samples fluctuates around its limit, and aiming only at samples above the tolerance
+  // leaves a long tail of iterations that each add a handful of points.
+  static constexpr double select_fraction = 0.7;
 
   struct Candidate
   {
@@ -348,7 +352,7 @@ private:
       }
       for(std::size_t i = 0; i < m.surface.size(); ++i) {
         const Candidate& c = m.surface[i];
-        if(c.error <= tol_ || added >= budget) break;
+        if(c.error <= select_fraction * tol_ || added >= budget) break;
         if(taken[i] || !admissible(c.p)) continue;
         taken[i] = 1;
         batch.insert(c.p);

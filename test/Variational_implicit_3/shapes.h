@@ -1,0 +1,80 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Procedural closed meshes for tests that must run without the shared test meshes.
+#ifndef VARIMP_TEST_SHAPES_H
+#define VARIMP_TEST_SHAPES_H
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Variational_implicit_3/read_triangle_soup.h>
+
+#include <cmath>
+
+namespace varimp_test {
+
+typedef CGAL::Exact_predicates_inexact_constructions_kernel Kernel;
+typedef CGAL::Variational_implicit_3::Triangle_soup<Kernel> Soup;
+
+/// A closed torus (genus 1) around the z axis, outward, as a soup of nu x nv quads split in two.
+inline Soup torus(double R, double r, int nu, int nv, const Kernel::Vector_3& shift = Kernel::Vector_3(0, 0, 0))
+{
+  Soup s;
+  for(int i = 0; i < nu; ++i)
+    for(int j = 0; j < nv; ++j) {
+      const double u = 2 * M_PI * i / nu, v = 2 * M_PI * j / nv;
+      s.points.push_back(Kernel::Point_3((R + r * std::cos(v)) * std::cos(u), (R + r * std::cos(v)) * std::sin(u),
+                                         r * std::sin(v)) + shift);
+    }
+  auto id = [&](int i, int j) { return std::size_t(((i + nu) % nu) * nv + (j + nv) % nv); };
+  for(int i = 0; i < nu; ++i)
+    for(int j = 0; j < nv; ++j) {
+      s.triangles.push_back({{id(i, j), id(i + 1, j), id(i + 1, j + 1)}});
+      s.triangles.push_back({{id(i, j), id(i + 1, j + 1), id(i, j + 1)}});
+    }
+  return s;
+}
+
+/// A closed UV sphere, outward.
+inline Soup sphere(double radius, int n, const Kernel::Point_3& c = Kernel::Point_3(0, 0, 0))
+{
+  Soup s;
+  s.points.push_back(c + Kernel::Vector_3(0, 0, -radius));
+  for(int i = 1; i < n; ++i)
+    for(int j = 0; j < 2 * n; ++j) {
+      const double t = M_PI * i / n - M_PI / 2, p = M_PI * j / n;
+      s.points.push_back(c + Kernel::Vector_3(radius * std::cos(t) * std::cos(p), radius * std::cos(t) * std::sin(p),
+                                              radius * std::sin(t)));
+    }
+  s.points.push_back(c + Kernel::Vector_3(0, 0, radius));
+  const std::size_t top = s.points.size() - 1;
+  auto id = [&](int i, int j) { return std::size_t(1 + (i - 1) * 2 * n + (j + 2 * n) % (2 * n)); };
+  for(int j = 0; j < 2 * n; ++j) {
+    s.triangles.push_back({{0, id(1, j + 1), id(1, j)}});
+    s.triangles.push_back({{top, id(n - 1, j), id(n - 1, j + 1)}});
+  }
+  for(int i = 1; i + 1 < n; ++i)
+    for(int j = 0; j < 2 * n; ++j) {
+      s.triangles.push_back({{id(i, j), id(i, j + 1), id(i + 1, j + 1)}});
+      s.triangles.push_back({{id(i, j), id(i + 1, j + 1), id(i + 1, j)}});
+    }
+  return s;
+}
+
+/// `a` and `b` in one soup.
+inline Soup merged(const Soup& a, const Soup& b)
+{
+  Soup s = a;
+  const std::size_t offset = s.points.size();
+  s.points.insert(s.points.end(), b.points.begin(), b.points.end());
+  for(auto t : b.triangles) s.triangles.push_back({{t[0] + offset, t[1] + offset, t[2] + offset}});
+  return s;
+}
+
+/// Every triangle reversed (inside-out).
+inline Soup reversed(Soup s)
+{
+  for(auto& t : s.triangles) std::swap(t[1], t[2]);
+  return s;
+}
+
+} // namespace varimp_test
+
+#endif

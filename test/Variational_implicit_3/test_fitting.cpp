@@ -1,0 +1,219 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// make_variational_implicit: convergence within the tolerance on procedural and real meshes, genus
+// and components preserved through meshing, inside-out and open inputs, determinism, caps, bad options.
+#include "shapes.h"
+
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/Variational_implicit_3/mesh_implicit.h>
+#include <CGAL/make_variational_implicit.h>
+#include <CGAL/Polygon_mesh_processing/connected_components.h>
+#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+
+using namespace varimp_test;
+namespace VI = CGAL::Variational_implicit_3;
+typedef CGAL::Surface_mesh<Kernel::Point_3> Mesh;
+typedef VI::Mesh_oracle_3<Soup, Kernel> Oracle;
+typedef CGAL::Variational_implicit_function_3<Kernel> Function;
+
+namespace {
+
+Function fit(const Soup& s, const VI::Fitting_options& o, VI::Fitting_report& r)
+{
+  const Oracle oracle(s);
+  return CGAL::make_variational_implicit(oracle, o, &r);
+}
+
+std::size_t components(const Mesh& m)
+{
+  auto fcc = const_cast<Mesh&>(m).add_property_map<Mesh::Face_index, std::size_t>("f:cc").first;
+  const std::size_t n = CGAL::Polygon_mesh_processing::connected_components(m, fcc);
+  const_cast<Mesh&>(m).remove_property_map(fcc);
+  return n;
+}
+
+long euler(const Mesh& m) { return long(m.number_of_vertices()) - long(m.number_of_edges()) + long(m.number_of_faces()); }
+
+} // namespace
+
+TEST(Fitting, TorusConvergesAndKeepsItsGenus)
+{
+  const Soup t = torus(1.0, 0.35, 64, 32);
+  VI::Fitting_report r;
+  const Function f = fit(t, VI::Fitting_options().tolerance(2e-3), r);
+  EXPECT_TRUE(r.converged) << r.stop_reason << " max error " << r.max_error;
+  EXPECT_EQ(r.stop_reason, "converged");
+  EXPECT_LE(r.max_error, 2e-3);
+  EXPECT_EQ(r.sign_errors, 0u);
+  ASSERT_FALSE(r.iterations.empty());
+  EXPECT_EQ(r.iterations.back().centers, f.number_of_centers());
+  EXPECT_EQ(r.centers, f.number_of_centers());
+  // The zero set passes near the mesh vertices, f < 0 in the tube and > 0 in the hole and outside.
+  const double d = r.diagonal;
+  for(const auto& p : t.points) EXPECT_LT(std::abs(f(p)), 3e-3 * d);
+  EXPECT_LT(f(Kernel::Point_3(1, 0, 0)), -0.2);
+  EXPECT_GT(f(Kernel::Point_3(0, 0, 0)), 0.2);
+  EXPECT_GT(f(Kernel::Point_3(2, 2, 0)), 0.5);
+  // Near the surface f approximates the signed distance.
+  EXPECT_NEAR(f(Kernel::Point_3(1.35 + 0.02, 0, 0)), 0.02, 3e-3 * d);
+
+  Mesh m;
+  VI::mesh_implicit_surface(f, m);
+  EXPECT_TRUE(CGAL::is_closed(m));
+  EXPECT_EQ(components(m), 1u);
+  EXPECT_EQ(euler(m), 0) << "genus 1 expected";
+  const Oracle truth(t);
+  for(auto v : m.vertices()) ASSERT_LT(truth.distance(m.point(v)), 3e-3 * d);
+}
+
+TEST(Fitting, SeparateComponentsAreAllFoundAndMeshed)
+{
+  const Soup two = merged(sphere(1.0, 24), sphere(0.6, 20, Kernel::Point_3(3.5, 0.5, 0)));
+  VI::Fitting_report r;
+  const Function f = fit(two, VI::Fitting_options().tolerance(2e-3), r);
+  EXPECT_TRUE(r.converged) << r.stop_reason;
+  EXPECT_EQ(f.inner_points().size(), 2u);
+  for(const auto& p : f.inner_points()) EXPECT_LT(f(p), 0);
+  Mesh m;
+  VI::mesh_implicit_surface(f, m);
+  EXPECT_EQ(components(m), 2u);
+  EXPECT_EQ(euler(m), 4);
+}
+
+TEST(Fitting, InsideOutInputGivesTheSameInside)
+{
+  const Soup s = reversed(sphere(1.0, 24));
+  VI::Fitting_report r;
+  const Function f = fit(s, VI::Fitting_options().tolerance(2e-3), r);
+  EXPECT_TRUE(r.converged);
+  EXPECT_LT(f(Kernel::Point_3(0, 0, 0)), -0.5);
+  EXPECT_GT(f(Kernel::Point_3(0, 0, 1.5)), 0.3);
+}
+
+TEST(Fitting, OpenInputGivesAClosedSurfaceThatFollowsItAwayFromTheHole)
+{
+  Soup s = sphere(1.0, 24);
+  // Punch a hole: drop the triangles around the north pole.
+  std::vector<std::array<std::size_t, 3>> kept;
+  for(const auto& t : s.triangles) {
+    double z = 0;
+    for(std::size_t v : t) z += s.points[v].z() / 3;
+    if(z < 0.93) kept.push_back(t);
+  }
+  s.triangles = kept;
+  std::vector<Kernel::Point_3> used;  // drop unreferenced points as the reader would
+  std::vector<std::size_t> remap(s.points.size(), std::size_t(-1));
+  for(auto& t : s.triangles)
+    for(auto& v : t) {
+      if(remap[v] == std::size_t(-1)) { remap[v] = used.size(); used.push_back(s.points[v]); }
+      v = remap[v];
+    }
+  s.points = used;
+  VI::Fitting_report r;
+  const Function f = fit(s, VI::Fitting_options().tolerance(2e-3), r);
+  EXPECT_TRUE(r.converged) << r.stop_reason;
+  EXPECT_FALSE(r.input.closed);
+  Mesh m;
+  VI::mesh_implicit_surface(f, m);
+  EXPECT_TRUE(CGAL::is_closed(m));
+  EXPECT_EQ(components(m), 1u);
+  const Oracle truth(s);
+  for(auto v : m.vertices())
+    if(m.point(v).z() < 0.8) ASSERT_LT(truth.distance(m.point(v)), 3e-3 * r.diagonal) << m.point(v);
+}
+
+TEST(Fitting, SameSeedSameBitsAndThreadCountsAgree)
+{
+  const Soup t = torus(1.0, 0.4, 40, 20);
+  VI::Fitting_report r1, r2, r3;
+  const auto o = VI::Fitting_options().tolerance(5e-3).seed(7).max_iterations(4);
+  const Function a = fit(t, VI::Fitting_options(o).threads(1), r1);
+  const Function b = fit(t, VI::Fitting_options(o).threads(1), r2);
+  const Function c = fit(t, VI::Fitting_options(o).threads(2), r3);
+  ASSERT_EQ(a.number_of_centers(), b.number_of_centers());
+  EXPECT_EQ(std::memcmp(a.model().weights.data(), b.model().weights.data(), a.number_of_centers() * sizeof(double)), 0);
+  EXPECT_EQ(a.model().cx, b.model().cx);
+  ASSERT_EQ(a.number_of_centers(), c.number_of_centers());
+  for(const auto& p : t.points) EXPECT_NEAR(a(p), c(p), 1e-9 * r1.diagonal);
+}
+
+TEST(Fitting, CapsStopHonestly)
+{
+  const Soup t = torus(1.0, 0.2, 64, 24);
+  VI::Fitting_report r;
+  const Function f = fit(t, VI::Fitting_options().tolerance(1e-4).max_centers(200), r);
+  EXPECT_FALSE(r.converged);
+  EXPECT_EQ(r.stop_reason, "max_centers");
+  EXPECT_LE(f.number_of_centers(), 200u);
+  EXPECT_GT(r.max_error, 1e-4);
+  EXPECT_DOUBLE_EQ(f.tolerance(), r.max_error);
+
+  std::size_t calls = 0;
+  VI::Fitting_report rc;
+  fit(t, VI::Fitting_options().tolerance(1e-4).callback([&](const VI::Fitting_iteration& it) {
+        ++calls;
+        EXPECT_EQ(it.iteration, calls);
+        return calls < 2;
+      }), rc);
+  EXPECT_EQ(calls, 2u);
+  EXPECT_EQ(rc.stop_reason, "callback");
+  EXPECT_EQ(rc.iterations.size(), 2u);
+}
+
+TEST(Fitting, FaceGraphInputs)
+{
+  const Soup s = sphere(2.0, 16, Kernel::Point_3(10, 0, 0));
+  Mesh m;
+  std::vector<std::vector<std::size_t>> polygons;
+  for(const auto& t : s.triangles) polygons.push_back({t[0], t[1], t[2]});
+  CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(s.points, polygons, m);
+  VI::Fitting_report r;
+  const Function f = CGAL::make_variational_implicit(m, VI::Fitting_options().tolerance(3e-3), &r);
+  EXPECT_TRUE(r.converged);
+  EXPECT_EQ(r.input.faces, s.triangles.size());
+  EXPECT_LT(f(Kernel::Point_3(10, 0, 0)), -1.0);  // deep inside f is smooth, not a distance
+  EXPECT_GT(r.seconds_total, 0);
+}
+
+TEST(FittingBadInput, OptionsOutOfRange)
+{
+  const Soup s = sphere(1.0, 8);
+  VI::Fitting_report r;
+  EXPECT_THROW(fit(s, VI::Fitting_options().tolerance(0), r), VI::Invalid_input_error);
+  EXPECT_THROW(fit(s, VI::Fitting_options().tolerance(-1), r), VI::Invalid_input_error);
+  EXPECT_THROW(fit(s, VI::Fitting_options().offset(0), r), VI::Invalid_input_error);
+  EXPECT_THROW(fit(s, VI::Fitting_options().max_centers(3), r), VI::Invalid_input_error);
+  try {
+    fit(s, VI::Fitting_options().max_centers(10000000), r);
+    FAIL() << "a 10-million centre cap was accepted";
+  } catch(const VI::Resource_error& e) {
+    EXPECT_NE(std::string(e.what()).find("GB"), std::string::npos) << e.what();
+  }
+}
+
+// A real scanned mesh: spot (CC0), closed, genus 0.
+TEST(FittingRealMesh, SpotConvergesAndKeepsItsTopology)
+{
+  const std::string path = std::string(VARIMP_TEST_MESHES_DIR) + "/spot.obj";
+  if(!std::ifstream(path)) GTEST_SKIP() << "shared test meshes not found at " << VARIMP_TEST_MESHES_DIR;
+  const bool quick = std::getenv("VARIMP_TEST_QUICK") != nullptr;
+  const Soup s = VI::read_triangle_soup<Kernel>(path);
+  VI::Fitting_report r;
+  const double tol = quick ? 5e-3 : 2e-3;
+  const Function f = fit(s, VI::Fitting_options().tolerance(tol), r);
+  EXPECT_TRUE(r.converged) << r.stop_reason << " " << r.max_error;
+  Mesh m;
+  VI::mesh_implicit_surface(f, m);
+  EXPECT_TRUE(CGAL::is_closed(m));
+  EXPECT_EQ(components(m), 1u);
+  EXPECT_EQ(euler(m), 2);
+  const Oracle truth(s);
+  double worst = 0;
+  for(auto v : m.vertices()) worst = std::max(worst, CGAL::to_double(truth.distance(m.point(v))) / r.diagonal);
+  EXPECT_LT(worst, 1.5 * tol);
+}

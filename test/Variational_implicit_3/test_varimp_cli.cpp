@@ -1,0 +1,194 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The varimp tool driven as a user would: the contract's commands, their outputs and exit codes,
+// and one clear line on stderr for each kind of bad input, with no partial output left behind.
+#include "shapes.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <iterator>
+#include <sstream>
+#include <string>
+#include <sys/wait.h>
+
+using namespace varimp_test;
+
+namespace {
+
+struct Result
+{
+  int status;
+  std::string out, err;
+};
+
+std::string slurp(const std::string& path)
+{
+  std::ifstream in(path);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+bool exists(const std::string& path) { return bool(std::ifstream(path)); }
+
+class Cli : public ::testing::Test
+{
+protected:
+  void SetUp() override
+  {
+    dir = ::testing::TempDir() + "/varimp_cli_" + ::testing::UnitTest::GetInstance()->current_test_info()->name();
+    ASSERT_EQ(std::system(("rm -rf '" + dir + "' && mkdir -p '" + dir + "'").c_str()), 0);
+  }
+
+  Result run(const std::string& args) const
+  {
+    const std::string out = dir + "/stdout", err = dir + "/stderr";
+    const std::string cmd = std::string(VARIMP_TOOL_PATH) + " " + args + " >'" + out + "' 2>'" + err + "' </dev/null";
+    const int raw = std::system(cmd.c_str());
+    return Result{WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(out), slurp(err)};
+  }
+
+  std::string file(const std::string& name, const std::string& content) const
+  {
+    const std::string path = dir + "/" + name;
+    std::ofstream(path) << content;
+    return path;
+  }
+
+  std::string off(const std::string& name, const Soup& s) const
+  {
+    std::ostringstream os;
+    os.precision(17);
+    os << "OFF\n" << s.points.size() << " " << s.triangles.size() << " 0\n";
+    for(const auto& p : s.points) os << p.x() << " " << p.y() << " " << p.z() << "\n";
+    for(const auto& t : s.triangles) os << "3 " << t[0] << " " << t[1] << " " << t[2] << "\n";
+    return file(name, os.str());
+  }
+
+  // A failing command: the given status, exactly one line on stderr, nothing on stdout.
+  static void expect_clean_failure(const Result& r, int status, const std::string& mention)
+  {
+    EXPECT_EQ(r.status, status) << r.err;
+    EXPECT_NE(r.err.find(mention), std::string::npos) << r.err;
+    EXPECT_TRUE(r.out.empty()) << r.out;
+    if(status == 1) EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  }
+
+  std::string dir;
+};
+
+} // namespace
+
+TEST_F(Cli, InterpolateThenEvalReproducesTheValues)
+{
+  std::ostringstream rows;
+  rows.precision(17);
+  rows << "# x y z value\n";
+  std::vector<std::array<double, 4>> c;
+  for(int i = 0; i < 200; ++i) {
+    const double x = std::sin(i * 1.1), y = std::cos(i * 0.7), z = std::sin(i * 0.3 + 1);
+    c.push_back({{x, y, z, x * x + y - z}});
+    rows << x << " " << y << " " << z << " " << c.back()[3] << "\n";
+  }
+  const std::string model = dir + "/m.vif";
+  const Result r = run("interpolate " + file("c.xyzv", rows.str()) + " -o " + model);
+  ASSERT_EQ(r.status, 0) << r.err;
+  std::ostringstream q;
+  q.precision(17);
+  for(const auto& v : c) q << v[0] << " " << v[1] << " " << v[2] << "\n";
+  const std::string points = file("q.xyz", q.str());
+  const Result e = run("eval " + model + " " + points);
+  ASSERT_EQ(e.status, 0) << e.err;
+  std::istringstream values(e.out);
+  for(const auto& v : c) {
+    double f;
+    ASSERT_TRUE(values >> f);
+    EXPECT_NEAR(f, v[3], 1e-9);
+  }
+  const Result g = run("eval " + model + " " + points + " --gradient");
+  ASSERT_EQ(g.status, 0) << g.err;
+  std::istringstream lines(g.out);
+  std::string first;
+  std::getline(lines, first);
+  std::istringstream fields(first);
+  double f0, gx, gy, gz;
+  ASSERT_TRUE(fields >> f0 >> gx >> gy >> gz);
+  EXPECT_NEAR(f0, c[0][3], 1e-9);
+}
+
+TEST_F(Cli, UsageErrorsExitTwo)
+{
+  EXPECT_EQ(run("").status, 2);
+  EXPECT_EQ(run("frobnicate").status, 2);
+  EXPECT_EQ(run("--help").status, 0);
+  EXPECT_EQ(run("interpolate a.xyzv").status, 2);  // no -o
+  EXPECT_EQ(run("fit x.off -o m.vif --tolerance abc").status, 2);
+  EXPECT_EQ(run("fit x.off -o m.vif --no-such-flag").status, 2);
+}
+
+TEST_F(Cli, BadPointFilesNameTheLineAndLeaveNoOutput)
+{
+  const std::string model = dir + "/m.vif";
+  expect_clean_failure(run("interpolate " + dir + "/missing.xyzv -o " + model), 1, "cannot open");
+  expect_clean_failure(run("interpolate " + file("bad.xyzv", "0 0 0 1\n1 0 0 oops\n") + " -o " + model), 1, "bad.xyzv:2");
+  expect_clean_failure(run("interpolate " + file("short.xyzv", "0 0 0 1\n1 0 0\n") + " -o " + model), 1, "short.xyzv:2");
+  expect_clean_failure(run("interpolate " + file("nan.xyzv", "0 0 0 nan\n") + " -o " + model), 1, "nan.xyzv:1");
+  expect_clean_failure(run("interpolate " + file("few.xyzv", "0 0 0 1\n1 0 0 1\n0 1 0 1\n") + " -o " + model), 1, "at least 4");
+  expect_clean_failure(run("interpolate " + file("flat.xyzv", "0 0 0 1\n1 0 0 1\n0 1 0 1\n1 1 0 2\n") + " -o " + model), 1, "coplanar");
+  expect_clean_failure(run("interpolate " + file("dup.xyzv", "0 0 0 1\n1 0 0 1\n0 1 0 1\n0 0 1 2\n0 0 0 3\n") + " -o " + model), 1, "twice");
+  EXPECT_FALSE(exists(model));
+  expect_clean_failure(run("eval " + file("v2.vif", "VIF 2\n") + " " + file("p.xyz", "0 0 0\n")), 1, "version");
+}
+
+TEST_F(Cli, FitWritesModelReportAndClosedMesh)
+{
+  const std::string mesh = off("torus.off", torus(1.0, 0.35, 48, 24));
+  const std::string model = dir + "/t.vif", report = dir + "/t.json", surface = dir + "/t.off";
+  const Result r = run("fit " + mesh + " -o " + model + " --tolerance 3e-3 --report " + report + " --mesh " + surface +
+                       " --require-convergence --threads 2");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string json = slurp(report);
+  for(const char* key : {"\"input\"", "\"vertices\"", "\"faces\"", "\"closed\"", "\"components\"", "\"diagonal\"",
+                         "\"iterations\"", "\"centers\"", "\"max_error\"", "\"mean_error\"", "\"sign_errors\"",
+                         "\"converged\": true", "\"stop_reason\": \"converged\"", "\"seconds\"", "\"oracle\"",
+                         "\"solve\"", "\"evaluate\"", "\"mesh\"", "\"total\""})
+    EXPECT_NE(json.find(key), std::string::npos) << key << "\n" << json;
+  const std::string off_text = slurp(surface);
+  EXPECT_EQ(off_text.rfind("OFF", 0), 0u);
+  // The model evaluates: inside the tube negative, in the hole positive.
+  const Result e = run("eval " + model + " " + file("q.xyz", "1 0 0\n0 0 0\n"));
+  ASSERT_EQ(e.status, 0) << e.err;
+  std::istringstream v(e.out);
+  double a, b;
+  ASSERT_TRUE(v >> a >> b);
+  EXPECT_LT(a, 0);
+  EXPECT_GT(b, 0);
+  // Re-meshing the saved model works too.
+  const Result m = run("mesh " + model + " -o " + dir + "/again.obj --facet-distance 1e-3");
+  EXPECT_EQ(m.status, 0) << m.err;
+  EXPECT_TRUE(exists(dir + "/again.obj"));
+}
+
+TEST_F(Cli, UnreachableToleranceIsReportedAndOnlyFailsWhenRequired)
+{
+  const std::string mesh = off("torus.off", torus(1.0, 0.2, 48, 16));
+  const std::string model = dir + "/t.vif", report = dir + "/t.json";
+  const std::string args = "fit " + mesh + " -o " + model + " --tolerance 1e-4 --max-centers 150 --report " + report;
+  const Result lenient = run(args);
+  EXPECT_EQ(lenient.status, 0) << lenient.err;
+  EXPECT_NE(slurp(report).find("\"stop_reason\": \"max_centers\""), std::string::npos);
+  const Result strict = run(args + " --require-convergence");
+  EXPECT_EQ(strict.status, 3) << strict.err;
+  EXPECT_TRUE(exists(model));  // the best model reached is still written
+}
+
+TEST_F(Cli, BadMeshesGetOneLineAndNoOutput)
+{
+  const std::string model = dir + "/m.vif";
+  expect_clean_failure(run("fit " + dir + "/missing.off -o " + model), 1, "missing.off");
+  expect_clean_failure(run("fit " + file("empty.off", "") + " -o " + model), 1, "empty");
+  expect_clean_failure(run("fit " + file("flat.off", "OFF\n4 2 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n3 0 1 2\n3 0 2 3\n") + " -o " + model), 1, "flat");
+  expect_clean_failure(run("fit " + file("nan.off", "OFF\n4 1 0\n0 0 0\n1 0 nan\n0 1 0\n0 0 1\n3 0 1 2\n") + " -o " + model), 1, "");
+  expect_clean_failure(run("fit " + file("garbage.off", "this is not a mesh\n") + " -o " + model), 1, "garbage.off");
+  EXPECT_FALSE(exists(model));
+}
