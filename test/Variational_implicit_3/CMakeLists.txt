@@ -35,3 +35,23 @@ if(TARGET varimp AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test_varimp_cli.cpp)
   varimp_test_suite(test_varimp_cli cli test_varimp_cli.cpp)
   add_dependencies(test_varimp_cli varimp)
 endif()
+
+# The installed package works for a user's own CMake project: install into a scratch prefix, then
+# configure, build and run a consumer that only calls find_package(Variational_implicit_3).
+set(VARIMP_CONSUMER_DIR "${CMAKE_BINARY_DIR}/install-test")
+add_test(NAME install.find_package_and_link
+  COMMAND ${CMAKE_COMMAND} -E env bash -c
+    "set -e; rm -rf '${VARIMP_CONSUMER_DIR}'; \
+     '${CMAKE_COMMAND}' --install '${CMAKE_BINARY_DIR}' --prefix '${VARIMP_CONSUMER_DIR}/prefix' >/dev/null; \
+     '${CMAKE_COMMAND}' -S '${PROJECT_SOURCE_DIR}/test/install_consumer' -B '${VARIMP_CONSUMER_DIR}/build' \
+       -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH='${VARIMP_CONSUMER_DIR}/prefix' >/dev/null; \
+     '${CMAKE_COMMAND}' --build '${VARIMP_CONSUMER_DIR}/build' >/dev/null; \
+     '${VARIMP_CONSUMER_DIR}/build/consumer'")
+set_tests_properties(install.find_package_and_link PROPERTIES LABELS install)
+
+# A kernel without a square root (Epeck) is refused at compile time with a message that says why.
+add_test(NAME compile.refuses_exact_constructions_kernel
+  COMMAND ${CMAKE_CXX_COMPILER} -std=c++17 -fsyntax-only -I${PROJECT_SOURCE_DIR}/include -I${EIGEN3_INCLUDE_DIR}
+          ${PROJECT_SOURCE_DIR}/test/install_consumer/refuses_exact_kernel.cpp)
+set_tests_properties(compile.refuses_exact_constructions_kernel PROPERTIES
+  LABELS compile PASS_REGULAR_EXPRESSION "needs a kernel whose number type has a square root")

@@ -194,6 +194,10 @@ public:
     }
   }
 
+  /// Announces that about `n` constraints will be added in all; the factor's storage is then
+  /// allocated once for them (as address space: only what is used is touched).
+  void reserve(std::size_t n) { capacity_hint_ = n; }
+
   /// The number of constraints added so far.
   std::size_t size() const { return h_.size(); }
 
@@ -351,6 +355,23 @@ private:
     reduced_column_kernel()(R, begin, end, c, out);
   }
 
+  // Makes room for at least n rows of the factor, keeping its lower triangle: up to the reserved
+  // capacity at once, else 1.5 times the current size.
+  void grow(Eigen::Index n)
+  {
+    const Eigen::Index old = Eigen::Index(factored_);
+    const Eigen::Index reserved = capacity_hint_ > 4 ? Eigen::Index(capacity_hint_ - 4) : 0;
+    const Eigen::Index cap = (std::max)(n, reserved > 0 ? reserved : old + old / 2);
+    Eigen::MatrixXd bigger(cap, cap);
+    parallel_for_ranges(std::size_t(old), 64, [&](std::size_t b, std::size_t e) {
+      for(std::size_t s = b; s < e; ++s) {
+        const Eigen::Index c = Eigen::Index(s);
+        bigger.col(c).segment(c, old - c) = storage_.col(c).segment(c, old - c);
+      }
+    });
+    storage_.swap(bigger);
+  }
+
   // Extends L from `factored_` rows to all non-base points. False if Cholesky breaks down.
   bool extend_cholesky()
   {
@@ -358,32 +379,29 @@ private:
     if(n == n_old) return true;
     const Eigen::Index k = n - n_old;
     const auto t_assembly = Clock::now();
-    if(n_old == 0)
-      L_.resize(n, n);  // nothing to keep: no copy
-    else
-      L_.conservativeResize(n, n);
+    if(n > storage_.rows()) grow(n);
     // The new rows' lower-triangular part, column by column: rows [max(n_old, s), n) of column s.
     parallel_for_ranges(std::size_t(n), 16, [&](std::size_t sb, std::size_t se) {
       for(std::size_t s = sb; s < se; ++s) {
         const std::size_t begin = (std::max)(std::size_t(n_old), s);
-        reduced_column(s, begin, std::size_t(n), &L_(Eigen::Index(begin), Eigen::Index(s)));
+        reduced_column(s, begin, std::size_t(n), &storage_(Eigen::Index(begin), Eigen::Index(s)));
       }
     });
     seconds_assembly_ += seconds_since(t_assembly);
     const auto t_factor = Clock::now();
     if(n_old > 0) {
-      auto L21 = L_.block(n_old, 0, k, n_old);
-      L_.topLeftCorner(n_old, n_old).transpose().triangularView<Eigen::Upper>().solveInPlace<Eigen::OnTheRight>(L21);
-      L_.block(n_old, n_old, k, k).selfadjointView<Eigen::Lower>().rankUpdate(L21, -1.0);
+      auto L21 = storage_.block(n_old, 0, k, n_old);
+      storage_.topLeftCorner(n_old, n_old).transpose().triangularView<Eigen::Upper>().solveInPlace<Eigen::OnTheRight>(L21);
+      storage_.block(n_old, n_old, k, k).selfadjointView<Eigen::Lower>().rankUpdate(L21, -1.0);
     }
     // The in-place blocked Cholesky that Eigen::LLT calls (LAPACKE dpotrf when EIGEN_USE_LAPACKE is
     // defined), without LLT's extra pass for the matrix's L1 norm: that pass reads rows of a
     // column-major matrix (strided) and costs a sizeable fraction of POTRF at large N.
-    Eigen::Ref<Eigen::MatrixXd> L22 = L_.block(n_old, n_old, k, k);
+    Eigen::Ref<Eigen::MatrixXd> L22 = storage_.block(n_old, n_old, k, k);
     const Eigen::Index failed = Eigen::internal::llt_inplace<double, Eigen::Lower>::blocked(L22);
     seconds_factorization_ += seconds_since(t_factor);
     if(failed != -1) {
-      L_.resize(0, 0);
+      storage_.resize(0, 0);
       factored_ = 0;
       return false;
     }
@@ -434,8 +452,9 @@ private:
     for(int k = 0; k < 4; ++k) hb[k] = h[base_[k]];
     Eigen::VectorXd g(n);
     for(Eigen::Index r = 0; r < n; ++r) g[r] = h[nonbase_[std::size_t(r)]] - lambda_[std::size_t(r)].dot(hb);
-    L_.triangularView<Eigen::Lower>().solveInPlace(g);
-    L_.triangularView<Eigen::Lower>().transpose().solveInPlace(g);
+    const auto L = storage_.topLeftCorner(n, n);
+    L.triangularView<Eigen::Lower>().solveInPlace(g);
+    L.triangularView<Eigen::Lower>().transpose().solveInPlace(g);
     Eigen::Vector4d wb = Eigen::Vector4d::Zero();
     for(Eigen::Index r = 0; r < n; ++r) {
       w[nonbase_[std::size_t(r)]] = g[r];
@@ -478,7 +497,11 @@ private:
   // lambda_r, a_r and t_r - a_r (t_r = A_bb lambda_r).
   std::vector<double> nbx_, nby_, nbz_;
   std::array<std::vector<double>, 4> nbl_, nba_, nbd_;
-  Eigen::MatrixXd L_;            // lower Cholesky factor of B over nonbase_[0, factored_)
+  // The lower Cholesky factor of B over nonbase_[0, factored_) is the top-left block of storage_,
+  // which has room for more rows: extending the factor then moves nothing. Pages of the room that
+  // are never written are never touched (first touch costs seconds per GB on virtual machines).
+  Eigen::MatrixXd storage_;
+  std::size_t capacity_hint_ = 0;
   std::size_t factored_ = 0;
   bool use_lu_ = false;
   Eigen::PartialPivLU<Eigen::MatrixXd> lu_;

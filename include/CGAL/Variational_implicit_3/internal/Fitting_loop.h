@@ -104,6 +104,7 @@ public:
     tol_ = options_.tolerance();
     delta_ = options_.offset();
     constraints_grid_ = Point_hash_grid(tol_ / 2);
+    solver_.reserve(options_.max_centers());
 
     const auto t_oracle = Clock::now();
     Surface_sampler sampler(points_, oracle_.triangles(), oracle_.triangle_signs());
