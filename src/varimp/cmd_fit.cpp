@@ -44,7 +44,11 @@ void write_report(const std::string& path, const VI::Fitting_report& r, double m
        << ",\n  \"mean_error\": " << json_number(r.mean_error) << ",\n  \"sign_errors\": " << r.sign_errors
        << ",\n  \"converged\": " << (r.converged ? "true" : "false")
        << ",\n  \"stop_reason\": " << json_string(r.stop_reason)
-       << ",\n  \"dropped_offsets\": " << r.dropped_offsets
+       << ",\n  \"dropped_offsets\": " << r.dropped_offsets << ",\n  \"worst\": [";
+    for(std::size_t i = 0; i < r.worst.size(); ++i)
+      os << (i ? ", " : "") << "{\"x\": " << json_number(r.worst[i].point[0]) << ", \"y\": " << json_number(r.worst[i].point[1])
+         << ", \"z\": " << json_number(r.worst[i].point[2]) << ", \"error\": " << json_number(r.worst[i].error) << "}";
+    os << "]"
        << ",\n  \"seconds\": {\"oracle\": " << json_number(r.seconds_oracle) << ", \"solve\": " << json_number(r.seconds_solve)
        << ", \"evaluate\": " << json_number(r.seconds_evaluate) << ", \"mesh\": " << json_number(mesh_seconds)
        << ", \"total\": " << json_number(total_seconds) << "}\n}\n";
@@ -111,6 +115,10 @@ int run(const std::vector<std::string>& args)
     std::cerr << (report.converged ? "converged" : "not converged (" + report.stop_reason + ")") << ": " << report.centers
               << " centres, max error " << report.max_error << " of the diagonal (target " << o.tolerance() << "), "
               << report.sign_errors << " sign errors, " << total << " s\n";
+  if(!quiet && !report.converged && !report.worst.empty())
+    std::cerr << "largest error " << report.worst.front().error << " near (" << report.worst.front().point[0] << ", "
+              << report.worst.front().point[1] << ", " << report.worst.front().point[2]
+              << ") — see \"worst\" in the report (thin walls or sharp features need more centres)\n";
   return (a.has("--require-convergence") && !report.converged) ? 3 : 0;
 }
 

@@ -8,6 +8,7 @@
 
 #include <CGAL/Variational_implicit_3/read_triangle_soup.h>
 
+#include <array>
 #include <cstddef>
 #include <functional>
 #include <string>
@@ -29,6 +30,15 @@ struct Fitting_iteration
 };
 
 /// \ingroup PkgVariationalImplicit3Ref
+/// A surface sample where the result is far from the input: where the tolerance was not met (thin
+/// walls, sharp creases, a centre cap too low), for the user to look at.
+struct Fitting_error_location
+{
+  std::array<double, 3> point{{0, 0, 0}};  ///< on the input surface, user coordinates
+  double error = 0;                        ///< distance to the zero set (first order), relative to the diagonal
+};
+
+/// \ingroup PkgVariationalImplicit3Ref
 /// What `make_variational_implicit()` did.
 struct Fitting_report
 {
@@ -41,6 +51,7 @@ struct Fitting_report
   std::size_t sign_errors = 0;               ///< the result's sign errors
   bool converged = false;                    ///< max_error <= tolerance with no sign errors
   std::string stop_reason;                   ///< "converged", "max_centers", "max_iterations", "time_budget", "callback", "no_admissible_constraints"
+  std::vector<Fitting_error_location> worst;  ///< the result's largest errors (up to 10, apart), worst first
   std::size_t dropped_offsets = 0;           ///< off-surface constraints dropped (could not be placed even after shrinking)
   bool lu_fallback = false;                  ///< the solver fell back from Cholesky to LU
   double seconds_oracle = 0;                 ///< building the oracle and querying it

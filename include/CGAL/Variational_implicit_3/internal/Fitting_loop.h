@@ -153,6 +153,7 @@ public:
         report_.mean_error = m.mean_error;
         report_.sign_errors = m.sign_errors.size();
         report_.centers = solver_.size();
+        report_.worst = worst_locations(m);
       }
       if(m.max_error <= tol_ && m.sign_errors.empty()) { report_.converged = true; report_.stop_reason = "converged"; break; }
       if(options_.callback() && !options_.callback()(fi)) { report_.stop_reason = "callback"; break; }
@@ -371,6 +372,22 @@ private:
     add_offsets(offset_at, offset_side);
     report_.seconds_oracle += seconds_since(t_oracle);
     return !pending_points_.empty();
+  }
+
+  // The largest errors of a measurement, at most 10, each at least 2% of the diagonal from the others.
+  std::vector<Fitting_error_location> worst_locations(const Measurement& m) const
+  {
+    std::vector<Fitting_error_location> out;
+    for(const Candidate& c : m.surface) {
+      if(out.size() >= 10 || c.error <= tol_) break;
+      const Point_3 p = user(c.p);
+      const std::array<double, 3> q{{CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())}};
+      bool apart = true;
+      for(const auto& o : out)
+        apart = apart && squared_distance(o.point, q) > 4e-4 * diagonal_ * diagonal_;
+      if(apart) out.push_back(Fitting_error_location{q, c.error});
+    }
+    return out;
   }
 
   Cubic_rbf_model model_of(const Current_function& f) const
