@@ -295,6 +295,23 @@ TEST(Distance, MatchesBruteForceAndClosestTriangle)
   }
 }
 
+TEST(Distance, MatchesCgalAabbTree)
+{
+  Soup s = icosphere(4);
+  append(s, torus(64, 32));
+  Oracle o(s.points, s.tris);
+  const auto& tree = o.aabb_tree();
+  for(const Point& p : random_points(quick() ? 500 : 5000, o.bbox(), 1.5, 12)) {
+    auto mine = o.closest_point(p);
+    auto cgal = tree.closest_point_and_primitive(p);
+    const double dm = CGAL::to_double(o.squared_distance(p)), dc = CGAL::to_double(CGAL::squared_distance(p, cgal.first));
+    EXPECT_NEAR(std::sqrt(dm), std::sqrt(dc), 1e-12 * CGAL::to_double(o.diagonal()));
+    EXPECT_NEAR(std::sqrt(CGAL::to_double(CGAL::squared_distance(mine.first, p))), std::sqrt(dc), 1e-12 * CGAL::to_double(o.diagonal()));
+    const std::size_t ti = static_cast<std::size_t>(cgal.second - o.aabb_triangles().begin());
+    EXPECT_LT(ti, o.number_of_triangles());
+  }
+}
+
 TEST(Batch, EqualsSingleQueries)
 {
   Soup s = torus(64, 32);
