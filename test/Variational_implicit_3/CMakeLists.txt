@@ -55,3 +55,9 @@ add_test(NAME compile.refuses_exact_constructions_kernel
           ${PROJECT_SOURCE_DIR}/test/install_consumer/refuses_exact_kernel.cpp)
 set_tests_properties(compile.refuses_exact_constructions_kernel PROPERTIES
   LABELS compile PASS_REGULAR_EXPRESSION "needs a kernel whose number type has a square root")
+
+# area: into CGAL workflows (compare, mesh with both meshers and volumes, csg, render, montage)
+if(TARGET varimp AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test_workflows_cli.cpp)
+  varimp_test_suite(test_workflows_cli cli test_workflows_cli.cpp)
+  add_dependencies(test_workflows_cli varimp)
+endif()

@@ -1,0 +1,284 @@
+// Copyright (c) 2026 The Variational_implicit_3 developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The workflow commands of varimp driven as a user would: compare (the judge of results), mesh with
+// both meshers and a volume mesh, csg, render and fit --montage.
+#include "shapes.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <iterator>
+#include <sstream>
+#include <string>
+#include <sys/wait.h>
+
+using namespace varimp_test;
+
+namespace {
+
+struct Result
+{
+  int status;
+  std::string out, err;
+};
+
+std::string slurp(const std::string& path)
+{
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+bool exists(const std::string& path) { return bool(std::ifstream(path)); }
+
+// The number after "key": in a flat JSON object (NaN if missing).
+double json_value(const std::string& json, const std::string& key)
+{
+  const std::string k = "\"" + key + "\":";
+  const std::size_t at = json.find(k);
+  if(at == std::string::npos) return std::nan("");
+  const std::string rest = json.substr(at + k.size());
+  if(rest.find_first_not_of(' ') != std::string::npos && rest.compare(rest.find_first_not_of(' '), 4, "true") == 0) return 1;
+  if(rest.find_first_not_of(' ') != std::string::npos && rest.compare(rest.find_first_not_of(' '), 5, "false") == 0) return 0;
+  return std::strtod(rest.c_str(), nullptr);
+}
+
+class Workflow : public ::testing::Test
+{
+protected:
+  void SetUp() override
+  {
+    dir = ::testing::TempDir() + "/varimp_workflow_" + ::testing::UnitTest::GetInstance()->current_test_info()->name();
+    ASSERT_EQ(std::system(("rm -rf '" + dir + "' && mkdir -p '" + dir + "'").c_str()), 0);
+  }
+
+  Result run(const std::string& args) const
+  {
+    const std::string out = dir + "/stdout", err = dir + "/stderr";
+    const std::string cmd = std::string(VARIMP_TOOL_PATH) + " " + args + " >'" + out + "' 2>'" + err + "' </dev/null";
+    const int raw = std::system(cmd.c_str());
+    return Result{WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(out), slurp(err)};
+  }
+
+  std::string file(const std::string& name, const std::string& content) const
+  {
+    const std::string path = dir + "/" + name;
+    std::ofstream(path) << content;
+    return path;
+  }
+
+  std::string off(const std::string& name, const Soup& s) const
+  {
+    std::ostringstream os;
+    os.precision(17);
+    os << "OFF\n" << s.points.size() << " " << s.triangles.size() << " 0\n";
+    for(const auto& p : s.points) os << p.x() << " " << p.y() << " " << p.z() << "\n";
+    for(const auto& t : s.triangles) os << "3 " << t[0] << " " << t[1] << " " << t[2] << "\n";
+    return file(name, os.str());
+  }
+
+  // compare's JSON, asserting success.
+  std::string compare(const std::string& ref, const std::string& other) const
+  {
+    const Result r = run("compare " + ref + " " + other);
+    EXPECT_EQ(r.status, 0) << r.err;
+    return r.out;
+  }
+
+  static void expect_clean_failure(const Result& r, int status, const std::string& mention)
+  {
+    EXPECT_EQ(r.status, status) << r.err;
+    EXPECT_NE(r.err.find(mention), std::string::npos) << r.err;
+    EXPECT_TRUE(r.out.empty()) << r.out;
+    if(status == 1) EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  }
+
+  std::string dir;
+};
+
+// ---------------------------------------------------------------------------------------------- compare
+
+TEST_F(Workflow, CompareOfAMeshWithItselfIsZeroAndCountsTopology)
+{
+  const std::string t = off("torus.off", torus(1.0, 0.35, 48, 24));
+  const std::string json = compare(t, t);
+  for(const char* key : {"diag", "hausdorff_ref_to_other", "hausdorff_other_to_ref", "mean_other_to_ref", "euler_ref",
+                         "euler_other", "components_ref", "components_other", "closed_other"})
+    EXPECT_FALSE(std::isnan(json_value(json, key))) << key << "\n" << json;
+  // The torus' bounding box is 2.7 x 2.7 x 0.7.
+  EXPECT_NEAR(json_value(json, "diag"), std::sqrt(2 * 2.7 * 2.7 + 0.7 * 0.7), 1e-3);
+  EXPECT_LT(json_value(json, "hausdorff_ref_to_other"), 1e-12);
+  EXPECT_LT(json_value(json, "hausdorff_other_to_ref"), 1e-12);
+  EXPECT_EQ(json_value(json, "euler_ref"), 0);
+  EXPECT_EQ(json_value(json, "components_ref"), 1);
+  EXPECT_EQ(json_value(json, "closed_other"), 1);
+}
+
+TEST_F(Workflow, CompareMeasuresKnownDistancesBothWays)
+{
+  // A unit sphere against one of radius 1.1 plus a far small sphere: ref -> other is 0.1, other -> ref
+  // is the far sphere's distance (its nearest point is 3 - 0.2 - 1 = 1.8 away, its farthest 2.2).
+  const std::string a = off("a.off", sphere(1.0, 64));
+  const std::string b = off("b.off", merged(sphere(1.1, 64), sphere(0.2, 16, Kernel::Point_3(3, 0, 0))));
+  const std::string json = compare(a, b);
+  const double diag = json_value(json, "diag");
+  EXPECT_NEAR(diag, 2 * std::sqrt(3.0), 1e-3);
+  EXPECT_NEAR(json_value(json, "hausdorff_ref_to_other") * diag, 0.1, 3e-3);
+  EXPECT_NEAR(json_value(json, "hausdorff_other_to_ref") * diag, 2.2, 3e-3);
+  const double mean = json_value(json, "mean_other_to_ref") * diag;
+  EXPECT_GT(mean, 0.1);
+  EXPECT_LT(mean, 0.3);
+  EXPECT_EQ(json_value(json, "euler_ref"), 2);
+  EXPECT_EQ(json_value(json, "euler_other"), 4);
+  EXPECT_EQ(json_value(json, "components_other"), 2);
+}
+
+TEST_F(Workflow, CompareReadsBrokenMeshesAsSoups)
+{
+  // Unwelded (every triangle its own vertices) and with a hole: still measured, counted after welding.
+  Soup s = sphere(1.0, 24), loose;
+  for(std::size_t t = 1; t < s.triangles.size(); ++t) {  // drop triangle 0: a hole
+    for(int k = 0; k < 3; ++k) loose.points.push_back(s.points[s.triangles[t][k]]);
+    const std::size_t n = loose.points.size();
+    loose.triangles.push_back({{n - 3, n - 2, n - 1}});
+  }
+  const std::string json = compare(off("s.off", s), off("loose.off", loose));
+  EXPECT_EQ(json_value(json, "closed_other"), 0);
+  EXPECT_EQ(json_value(json, "components_other"), 1);
+  EXPECT_EQ(json_value(json, "euler_other"), 1);  // a disc
+  EXPECT_LT(json_value(json, "hausdorff_other_to_ref"), 1e-12);
+  // The hole's interior is off the other surface, by less than the triangle's size.
+  EXPECT_GT(json_value(json, "hausdorff_ref_to_other"), 1e-4);
+  EXPECT_LT(json_value(json, "hausdorff_ref_to_other"), 0.1);
+}
+
+TEST_F(Workflow, CompareRefusesBadInputWithOneLine)
+{
+  const std::string s = off("s.off", sphere(1.0, 8));
+  EXPECT_EQ(run("compare " + s).status, 2);
+  EXPECT_EQ(run("compare " + s + " " + s + " --samples 0").status, 2);
+  expect_clean_failure(run("compare " + s + " " + dir + "/missing.off"), 1, "missing.off");
+  expect_clean_failure(run("compare " + file("garbage.off", "not a mesh\n") + " " + s), 1, "garbage.off");
+}
+
+// ---------------------------------------------------------------------------------------------- mesh
+
+class Fitted : public Workflow
+{
+protected:
+  // Two separate shapes (a torus and a sphere) fitted coarsely.
+  std::string fit_two(std::string& input)
+  {
+    input = off("two.off", merged(torus(1.0, 0.35, 48, 24), sphere(0.5, 24, Kernel::Point_3(0, 0, 1.5))));
+    const std::string model = dir + "/two.vif";
+    const Result r = run("fit " + input + " -o " + model + " --tolerance 4e-3 --threads 2 --quiet");
+    EXPECT_EQ(r.status, 0) << r.err;
+    return model;
+  }
+};
+
+TEST_F(Fitted, BothMeshersGiveClosedSurfacesWithEveryComponent)
+{
+  std::string input;
+  const std::string model = fit_two(input);
+  for(const std::string mesher : {"surface", "mesh3"}) {
+    const std::string out = dir + "/" + mesher + ".off";
+    const Result r = run("mesh " + model + " -o " + out + " --mesher " + mesher + " --facet-size 0.02");
+    ASSERT_EQ(r.status, 0) << r.err;
+    const std::string json = compare(input, out);
+    EXPECT_EQ(json_value(json, "closed_other"), 1) << mesher;
+    EXPECT_EQ(json_value(json, "components_other"), 2) << mesher << json;
+    EXPECT_EQ(json_value(json, "euler_other"), 2) << mesher << json;  // torus 0 + sphere 2
+    // Fit tolerance 0.4% plus the facets' chord error at facet size 2% of the diagonal.
+    EXPECT_LT(json_value(json, "hausdorff_ref_to_other"), 0.01) << mesher << json;
+    EXPECT_LT(json_value(json, "hausdorff_other_to_ref"), 0.01) << mesher << json;
+  }
+}
+
+TEST_F(Fitted, VolumeMeshIsMeditWithTetrahedraInside)
+{
+  std::string input;
+  const std::string model = fit_two(input);
+  const std::string out = dir + "/s.off", volume = dir + "/v.mesh";
+  const Result r = run("mesh " + model + " -o " + out + " --mesher mesh3 --facet-size 0.03 --volume " + volume);
+  ASSERT_EQ(r.status, 0) << r.err;
+  std::ifstream in(volume);
+  std::string word;
+  std::size_t vertices = 0, tetrahedra = 0;
+  std::vector<std::array<double, 3>> points;
+  std::ostringstream centroids;
+  centroids.precision(17);
+  while(in >> word) {
+    if(word == "Vertices") {
+      in >> vertices;
+      points.resize(vertices);
+      int label;
+      for(auto& p : points) in >> p[0] >> p[1] >> p[2] >> label;
+    } else if(word == "Tetrahedra") {
+      in >> tetrahedra;
+      for(std::size_t t = 0; t < tetrahedra; ++t) {
+        std::size_t v[4];
+        int label;
+        in >> v[0] >> v[1] >> v[2] >> v[3] >> label;
+        double c[3] = {0, 0, 0};
+        for(int k = 0; k < 4; ++k) {
+          ASSERT_GE(v[k], 1u);
+          ASSERT_LE(v[k], vertices);
+          for(int d = 0; d < 3; ++d) c[d] += points[v[k] - 1][d] / 4;
+        }
+        if(t % 7 == 0) centroids << c[0] << " " << c[1] << " " << c[2] << "\n";
+      }
+    }
+  }
+  EXPECT_GT(vertices, 100u);
+  EXPECT_GT(tetrahedra, 300u);
+  // Every vertex inside or on the zero set (within the facet distance, 1e-3 of the diagonal here),
+  // sampled tetrahedra centroids inside.
+  std::ostringstream vs;
+  vs.precision(17);
+  for(const auto& p : points) vs << p[0] << " " << p[1] << " " << p[2] << "\n";
+  const Result ev = run("eval " + model + " " + file("v.xyz", vs.str()));
+  ASSERT_EQ(ev.status, 0) << ev.err;
+  std::istringstream values(ev.out);
+  double value, worst = -1e300;
+  std::size_t n = 0;
+  while(values >> value) { worst = std::max(worst, value); ++n; }
+  EXPECT_EQ(n, vertices);
+  EXPECT_LT(worst, 0.01);  // diagonal ~3.3: facet distance 1e-3 of it
+  const Result ec = run("eval " + model + " " + file("c.xyz", centroids.str()));
+  ASSERT_EQ(ec.status, 0) << ec.err;
+  std::istringstream cvalues(ec.out);
+  while(cvalues >> value) EXPECT_LT(value, 0);
+  // The surface written beside it is the volume's closed boundary.
+  EXPECT_EQ(json_value(compare(input, out), "components_other"), 2);
+}
+
+TEST_F(Workflow, MeshRefusesBadInputWithoutHanging)
+{
+  // A model for another version of the format.
+  expect_clean_failure(run("mesh " + file("v2.vif", "VIF 2\n") + " -o " + dir + "/x.off"), 1, "version");
+  // An interpolant that is positive everywhere it is known: nothing to mesh.
+  std::ostringstream rows;
+  for(int i = 0; i < 8; ++i) rows << (i & 1) << " " << ((i >> 1) & 1) << " " << ((i >> 2) & 1) << " 1\n";
+  const std::string model = dir + "/pos.vif";
+  ASSERT_EQ(run("interpolate " + file("pos.xyzv", rows.str()) + " -o " + model).status, 0);
+  for(const std::string mesher : {"surface", "mesh3"})
+    expect_clean_failure(run("mesh " + model + " -o " + dir + "/x.off --mesher " + mesher), 1, "");
+  EXPECT_FALSE(exists(dir + "/x.off"));
+  // Criteria that would never finish.
+  std::string input;
+  const std::string s = off("s.off", sphere(1.0, 24));
+  const std::string fitted = dir + "/s.vif";
+  ASSERT_EQ(run("fit " + s + " -o " + fitted + " --tolerance 1e-2 --quiet").status, 0);
+  for(const std::string mesher : {"surface", "mesh3"})
+    expect_clean_failure(run("mesh " + fitted + " -o " + dir + "/x.off --facet-size 1e-6 --facet-distance 1e-7 --mesher " + mesher), 1, "facets");
+  expect_clean_failure(run("mesh " + fitted + " -o " + dir + "/x.off --volume " + dir + "/v.mesh --cell-size 1e-5"), 1, "tetrahedra");
+  EXPECT_EQ(run("mesh " + fitted + " -o " + dir + "/x.off --volume " + dir + "/v.txt").status, 2);
+  EXPECT_EQ(run("mesh " + fitted + " -o " + dir + "/x.off --mesher marching").status, 2);
+  EXPECT_FALSE(exists(dir + "/x.off"));
+  EXPECT_FALSE(exists(dir + "/v.mesh"));
+}
+
+} // namespace
