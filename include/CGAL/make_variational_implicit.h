@@ -52,6 +52,8 @@ struct Is_mesh_oracle<Mesh_oracle_3<M, G>> : std::true_type {};
 /// 1% of the diagonal of a hole's rim, and volume samples whose winding number is ambiguous, do not
 /// count: an open surface cannot be followed across its holes.
 ///
+/// \param oracle the surface to follow (distances and inside/outside)
+/// \param options tolerance, caps, offset, seed, threads, callbacks
 /// \param report if not null, receives per-iteration figures and the outcome.
 /// \throws Variational_implicit_3::Invalid_input_error for options out of range.
 /// \throws Variational_implicit_3::Resource_error if `options.max_centers()` would need more memory
@@ -73,6 +75,9 @@ make_variational_implicit(const Variational_implicit_3::Mesh_oracle_3<TriangleMe
 /// `Polyhedron_3`, ...); faces of any degree are triangulated. See the oracle overload for the method.
 ///
 /// \tparam FaceGraph a model of `FaceGraph`
+/// \param mesh the input surface
+/// \param options see the oracle overload
+/// \param report if not null, receives per-iteration figures and the outcome
 /// \param np optional named parameters: `vertex_point_map` (default `get(CGAL::vertex_point, mesh)`)
 /// \throws Variational_implicit_3::Invalid_input_error for a mesh without usable faces,
 ///         non-finite coordinates or a flat mesh, and for options out of range.

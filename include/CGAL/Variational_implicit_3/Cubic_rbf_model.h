@@ -23,7 +23,9 @@ struct Cubic_rbf_model
 {
   std::array<double, 3> origin{{0, 0, 0}};  ///< o: the normalization's centre, in user coordinates
   double scale = 1;                          ///< s: the normalization's length (the input's diagonal)
-  std::vector<double> cx, cy, cz;            ///< centres in normalized coordinates (structure of arrays)
+  std::vector<double> cx;                    ///< centres' x in normalized coordinates (structure of arrays)
+  std::vector<double> cy;                    ///< centres' y in normalized coordinates
+  std::vector<double> cz;                    ///< centres' z in normalized coordinates
   std::vector<double> weights;               ///< wᵢ, in normalized units
   std::array<double, 4> polynomial{{0, 0, 0, 0}};  ///< b, aₓ, a_y, a_z in normalized units
   std::array<double, 4> bounding_sphere{{0, 0, 0, 1}};  ///< centre x, y, z and radius, user coordinates

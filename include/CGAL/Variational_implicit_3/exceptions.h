@@ -18,6 +18,7 @@ namespace Variational_implicit_3 {
 class Error : public std::runtime_error
 {
 public:
+  /// Builds the exception with its one-line message.
   explicit Error(const std::string& message) : std::runtime_error(message) {}
 };
 
@@ -27,6 +28,7 @@ public:
 class Invalid_input_error : public Error
 {
 public:
+  /// Builds the exception with its one-line message.
   explicit Invalid_input_error(const std::string& message) : Error(message) {}
 };
 
@@ -36,6 +38,7 @@ public:
 class IO_error : public Error
 {
 public:
+  /// Builds the exception with its one-line message.
   explicit IO_error(const std::string& message) : Error(message) {}
 };
 
@@ -45,6 +48,7 @@ public:
 class Resource_error : public Error
 {
 public:
+  /// Builds the exception with its one-line message.
   explicit Resource_error(const std::string& message) : Error(message) {}
 };
 
@@ -54,6 +58,7 @@ public:
 class Numerical_error : public Error
 {
 public:
+  /// Builds the exception with its one-line message.
   explicit Numerical_error(const std::string& message) : Error(message) {}
 };
 
