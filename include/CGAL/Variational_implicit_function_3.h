@@ -8,7 +8,9 @@
 #define CGAL_VARIATIONAL_IMPLICIT_FUNCTION_3_H
 
 #include <CGAL/Variational_implicit_3/Cubic_rbf_model.h>
+#include <CGAL/Variational_implicit_3/Evaluation_options.h>
 #include <CGAL/Variational_implicit_3/exceptions.h>
+#include <CGAL/Variational_implicit_3/internal/Cubic_treecode.h>
 #include <CGAL/Variational_implicit_3/internal/cubic_kernel_sum.h>
 #include <CGAL/Variational_implicit_3/Interpolation_report.h>
 #include <CGAL/Variational_implicit_3/internal/interpolate_constraints.h>
@@ -21,6 +23,7 @@
 #include <cmath>
 #include <iterator>
 #include <memory>
+#include <mutex>
 #include <type_traits>
 #include <utility>
 #include <vector>
@@ -41,6 +44,12 @@ namespace CGAL {
 ///
 /// Internally the centres live in normalized coordinates (the input's bounding box centred at the
 /// origin with unit diagonal) for conditioning; every member answers in the user's coordinates.
+///
+/// Evaluation: values and gradients are those of direct summation to within `error_bound()` (a
+/// fraction of the diagonal, default 1e-7; for gradients an absolute bound), up to direct summation's
+/// own rounding. Far clusters of centres may be summed through a truncated expansion (a treecode built
+/// on first use and shared by copies) when `Variational_implicit_3::Evaluation_options` allow it and
+/// it is predicted faster; `exact_value()` and `exact_value_and_gradient()` always sum directly.
 ///
 /// \tparam Gt a geometric traits class (a CGAL kernel) whose number type has a square root and
 ///         converts to `double`; default `Exact_predicates_inexact_constructions_kernel`.
@@ -69,8 +78,12 @@ public:
   /// Builds the function from its plain data (as produced by the fitting or read from a .vif file).
   /// \throws Variational_implicit_3::Invalid_input_error if the data is inconsistent (array sizes,
   ///         non-finite numbers, a non-positive scale).
-  explicit Variational_implicit_function_3(Model model)
-    : data_(std::make_shared<const Data>(checked(std::move(model))))
+  ///
+  /// \param options how to evaluate (error bound of the far-field evaluation, when to use it).
+  /// \throws Variational_implicit_3::Invalid_input_error also for a negative or non-finite error bound.
+  explicit Variational_implicit_function_3(Model model,
+                                           const Variational_implicit_3::Evaluation_options& options = {})
+    : data_(std::make_shared<const Data>(checked(std::move(model)), checked(options)))
   {}
 
   /// Interpolates scattered constraints: the function takes the value `values[i]` at `points[i]`
@@ -108,15 +121,20 @@ public:
   Vector_3 gradient(const Point_3& p) const { return value_and_gradient(p).second; }
 
   /// f(p) and ∇f(p) in one pass over the centres.
-  std::pair<FT, Vector_3> value_and_gradient(const Point_3& p) const
+  std::pair<FT, Vector_3> value_and_gradient(const Point_3& p) const { return value_and_gradient(p, false); }
+
+  /// f(p) by direct summation over all centres (no far-field expansion), whatever the size.
+  FT exact_value(const Point_3& p) const
   {
     const Data& d = *data_;
     const double ux = (to_double(p.x()) - d.model.origin[0]) / d.model.scale;
     const double uy = (to_double(p.y()) - d.model.origin[1]) / d.model.scale;
     const double uz = (to_double(p.z()) - d.model.origin[2]) / d.model.scale;
-    const Variational_implicit_3::internal::Value_and_gradient g = d.normalized_value_and_gradient(ux, uy, uz);
-    return std::make_pair(FT(d.model.scale * g.value), Vector_3(FT(g.gx), FT(g.gy), FT(g.gz)));
+    return FT(d.model.scale * d.normalized_value(ux, uy, uz, true));
   }
+
+  /// f(p) and ∇f(p) by direct summation over all centres.
+  std::pair<FT, Vector_3> exact_value_and_gradient(const Point_3& p) const { return value_and_gradient(p, true); }
 
   /// Evaluates f at every point of `points` and writes the values to `out`, in order. Runs in
   /// parallel when TBB is available; the values are those of `operator()`.
@@ -182,26 +200,67 @@ public:
 
   /// The plain data (centres, weights, polynomial, normalization).
   const Model& model() const { return data_->model; }
+
+  /// The bound on evaluation errors, a fraction of the diagonal (0: direct summation only).
+  double error_bound() const { return data_->options.error_bound(); }
+
+  /// The evaluation options the function was built with.
+  const Variational_implicit_3::Evaluation_options& evaluation_options() const { return data_->options; }
+
+  /// True if evaluation goes through the far-field expansion (builds the hierarchy if the size allows).
+  bool uses_far_field() const { return data_->use_tree(); }
   /// @}
 
 private:
+  std::pair<FT, Vector_3> value_and_gradient(const Point_3& p, bool exact) const
+  {
+    const Data& d = *data_;
+    const double ux = (to_double(p.x()) - d.model.origin[0]) / d.model.scale;
+    const double uy = (to_double(p.y()) - d.model.origin[1]) / d.model.scale;
+    const double uz = (to_double(p.z()) - d.model.origin[2]) / d.model.scale;
+    const Variational_implicit_3::internal::Value_and_gradient g = d.normalized_value_and_gradient(ux, uy, uz, exact);
+    return std::make_pair(FT(d.model.scale * g.value), Vector_3(FT(g.gx), FT(g.gy), FT(g.gz)));
+  }
+
   struct Data
   {
-    explicit Data(Model m) : model(std::move(m)) {}
+    typedef Variational_implicit_3::internal::Cubic_treecode Tree;
+    Data(Model m, const Variational_implicit_3::Evaluation_options& o) : model(std::move(m)), options(o) {}
     Variational_implicit_3::internal::Cubic_centers_view view() const
     {
       return {model.cx.data(), model.cy.data(), model.cz.data(), model.weights.data(), model.size()};
     }
-    double normalized_value(double ux, double uy, double uz) const
+    bool use_tree() const
+    {
+      if(!(options.error_bound() > 0) || model.size() < options.far_field_min_centers() || model.size() == 0) return false;
+      const Tree& t = tree();
+      return options.force_far_field() || t.predicted_work() < 0.7;
+    }
+    // The hierarchy, built on first use (thread-safe) and shared by every copy of the functor.
+    const Tree& tree() const
+    {
+      std::call_once(tree_once, [this] {
+        Tree::Options o;
+        o.error_bound = options.error_bound();
+        o.order = options.order();
+        tree_.reset(new Tree(view(), o));
+      });
+      return *tree_;
+    }
+    double normalized_value(double ux, double uy, double uz, bool exact = false) const
     {
       const auto& c = model.polynomial;
-      return Variational_implicit_3::internal::cubic_sum(view(), ux, uy, uz) + c[0] + c[1] * ux + c[2] * uy + c[3] * uz;
+      const double s = (!exact && use_tree()) ? tree().value(ux, uy, uz)
+                                              : Variational_implicit_3::internal::cubic_sum(view(), ux, uy, uz);
+      return s + c[0] + c[1] * ux + c[2] * uy + c[3] * uz;
     }
-    Variational_implicit_3::internal::Value_and_gradient normalized_value_and_gradient(double ux, double uy, double uz) const
+    Variational_implicit_3::internal::Value_and_gradient normalized_value_and_gradient(double ux, double uy, double uz,
+                                                                                     bool exact = false) const
     {
       const auto& c = model.polynomial;
       Variational_implicit_3::internal::Value_and_gradient g =
-          Variational_implicit_3::internal::cubic_sum_and_gradient(view(), ux, uy, uz);
+          (!exact && use_tree()) ? tree().value_and_gradient(ux, uy, uz)
+                                 : Variational_implicit_3::internal::cubic_sum_and_gradient(view(), ux, uy, uz);
       g.value += c[0] + c[1] * ux + c[2] * uy + c[3] * uz;
       g.gx += c[1];
       g.gy += c[2];
@@ -209,7 +268,17 @@ private:
       return g;
     }
     Model model;
+    Variational_implicit_3::Evaluation_options options;
+    mutable std::once_flag tree_once;
+    mutable std::unique_ptr<const Tree> tree_;
   };
+
+  static const Variational_implicit_3::Evaluation_options& checked(const Variational_implicit_3::Evaluation_options& o)
+  {
+    if(!(o.error_bound() >= 0) || !std::isfinite(o.error_bound()))
+      throw Variational_implicit_3::Invalid_input_error("the evaluation error bound must be a finite number >= 0");
+    return o;
+  }
 
   template <class PointRange, class ValueRange>
   static Model interpolate(const PointRange& points, const ValueRange& values,

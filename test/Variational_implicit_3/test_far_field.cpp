@@ -1,17 +1,313 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Far-field (treecode) evaluation of Variational_implicit_function_3 against direct summation.
+// Far-field (treecode) evaluation against direct summation: error bounds on values and gradients on
+// random and fitted models, near and far from the centres and on them, degenerate layouts of the
+// centres, and the functor's paths (fast, exact, concurrent first calls).
 #include "interpolant_test_data.h"
 
 #include <CGAL/Variational_implicit_function_3.h>
+#include <CGAL/Variational_implicit_3/internal/Cubic_treecode.h>
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <random>
+#include <thread>
+#include <vector>
+
 using namespace varimp_test;
 typedef CGAL::Variational_implicit_function_3<K> Function;
+namespace VI = CGAL::Variational_implicit_3;
+using VI::internal::Cubic_centers_view;
+using VI::internal::Cubic_treecode;
 
-TEST(FarField, SmallModelsEvaluate)
+namespace {
+
+struct Centres
 {
-  const Constraints c = smooth_function_samples(100, 1, {{0, 0, 0}}, 3);
-  const Function f(c.points, c.values);
-  for(std::size_t i = 0; i < c.points.size(); ++i) EXPECT_NEAR(f(c.points[i]), c.values[i], 1e-9);
+  std::vector<double> x, y, z, w;
+  Cubic_centers_view view() const { return {x.data(), y.data(), z.data(), w.data(), w.size()}; }
+  void add(double a, double b, double c, double weight) { x.push_back(a); y.push_back(b); z.push_back(c); w.push_back(weight); }
+  double abs_weight_sum() const { double s = 0; for(double v : w) s += std::abs(v); return s; }
+};
+
+// Removes the component of w in span{1, x, y, z}: the side conditions sum w = 0, sum w c = 0.
+void project_side_conditions(Centres& m)
+{
+  const std::size_t n = m.w.size();
+  std::vector<std::vector<double>> B = {std::vector<double>(n, 1.0), m.x, m.y, m.z};
+  std::vector<std::vector<double>> Q;
+  for(auto& b : B) {
+    for(const auto& q : Q) {
+      double d = 0;
+      for(std::size_t i = 0; i < n; ++i) d += b[i] * q[i];
+      for(std::size_t i = 0; i < n; ++i) b[i] -= d * q[i];
+    }
+    double l = 0;
+    for(double v : b) l += v * v;
+    if(l < 1e-20) continue;  // degenerate layouts: the span has fewer dimensions
+    for(double& v : b) v /= std::sqrt(l);
+    Q.push_back(b);
+  }
+  for(const auto& q : Q) {
+    double d = 0;
+    for(std::size_t i = 0; i < n; ++i) d += m.w[i] * q[i];
+    for(std::size_t i = 0; i < n; ++i) m.w[i] -= d * q[i];
+  }
+}
+
+Centres random_cube(std::size_t n, unsigned seed)
+{
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-0.3, 0.3);
+  std::normal_distribution<double> g(0, 1);
+  Centres c;
+  for(std::size_t i = 0; i < n; ++i) c.add(u(rng), u(rng), u(rng), g(rng));
+  project_side_conditions(c);
+  return c;
+}
+
+// What fits produce: a surface point and two offsets along the normal, with large cancelling weights.
+Centres fitted_like(std::size_t n, unsigned seed)
+{
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(0, 1);
+  std::normal_distribution<double> g(0, 1);
+  Centres c;
+  while(c.w.size() < n) {
+    const double zc = 1 - 2 * u(rng), ph = 2 * M_PI * u(rng), r = std::sqrt(1 - zc * zc);
+    const double nrm[3] = {r * std::cos(ph), r * std::sin(ph), zc};
+    const double a = 1e3 * g(rng), b = 1e2 * g(rng);
+    const double ws[3] = {a, -a / 2 + b, -a / 2 - b}, off[3] = {0, 0.005, -0.005};
+    for(int k = 0; k < 3; ++k) {
+      const double s = 0.3 + off[k];
+      c.add(s * nrm[0], s * nrm[1], 0.8 * s * nrm[2], ws[k]);
+    }
+  }
+  project_side_conditions(c);
+  return c;
+}
+
+// Query points: on centres exactly, near them, in the box, and far away.
+std::vector<std::array<double, 3>> queries(const Centres& c, unsigned seed)
+{
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-1, 1);
+  std::vector<std::array<double, 3>> q;
+  for(std::size_t i = 0; i < c.w.size(); i += std::max<std::size_t>(1, c.w.size() / 50)) {
+    q.push_back({{c.x[i], c.y[i], c.z[i]}});
+    q.push_back({{c.x[i] + 0.01 * u(rng), c.y[i] + 0.01 * u(rng), c.z[i] + 0.01 * u(rng)}});
+  }
+  for(int i = 0; i < 150; ++i) q.push_back({{0.5 * u(rng), 0.5 * u(rng), 0.5 * u(rng)}});
+  for(int i = 0; i < 100; ++i) {
+    const double d = 1.5 + 5 * (u(rng) + 1);
+    double v[3] = {u(rng), u(rng), u(rng)};
+    const double l = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]) + 1e-9;
+    q.push_back({{d * v[0] / l, d * v[1] / l, d * v[2] / l}});
+  }
+  return q;
+}
+
+struct Errors
+{
+  double value = 0, gradient = 0, far_nodes = 0;
+};
+
+// Max errors of the treecode against direct summation; the rounding floor of direct summation
+// (eps times the sum of |w_i| |x - c_i|^3) is subtracted, so what remains is the expansion's error.
+Errors measure(const Centres& c, const Cubic_treecode& t, const std::vector<std::array<double, 3>>& q)
+{
+  Errors e;
+  for(const auto& p : q) {
+    double floor_v = 0, floor_g = 0;
+    for(std::size_t i = 0; i < c.w.size(); ++i) {
+      const double dx = p[0] - c.x[i], dy = p[1] - c.y[i], dz = p[2] - c.z[i];
+      const double r = std::sqrt(dx * dx + dy * dy + dz * dz);
+      floor_v += std::abs(c.w[i]) * r * r * r;
+      floor_g += 3 * std::abs(c.w[i]) * r * r;
+    }
+    floor_v *= 1e-15;
+    floor_g *= 1e-15;
+    const auto exact = VI::internal::cubic_sum_and_gradient(c.view(), p[0], p[1], p[2]);
+    const double v = t.value(p[0], p[1], p[2]);
+    const auto g = t.value_and_gradient(p[0], p[1], p[2]);
+    EXPECT_TRUE(std::isfinite(v) && std::isfinite(g.value) && std::isfinite(g.gx) && std::isfinite(g.gy) && std::isfinite(g.gz));
+    e.value = std::max({e.value, std::abs(v - exact.value) - floor_v, std::abs(g.value - exact.value) - floor_v});
+    const double ge = std::sqrt((g.gx - exact.gx) * (g.gx - exact.gx) + (g.gy - exact.gy) * (g.gy - exact.gy) +
+                                (g.gz - exact.gz) * (g.gz - exact.gz));
+    e.gradient = std::max(e.gradient, ge - floor_g);
+    e.far_nodes += double(t.traversal_counts(p[0], p[1], p[2]).first);
+  }
+  return e;
+}
+
+Cubic_treecode::Options options(double bound, int order, std::size_t leaf = 32)
+{
+  Cubic_treecode::Options o;
+  o.error_bound = bound;
+  o.order = order;
+  o.leaf_size = leaf;
+  o.centres_per_coefficient = 0.5;  // expand small nodes too, so that the tests exercise the far field
+  return o;
+}
+
+void expect_within_bound(const Centres& c, double bound, int order, bool expect_far = true)
+{
+  const Cubic_treecode t(c.view(), options(bound, order));
+  const Errors e = measure(c, t, queries(c, 5));
+  EXPECT_LE(e.value, bound) << "order " << order << ", bound " << bound;
+  EXPECT_LE(e.gradient, bound) << "order " << order << ", bound " << bound;
+  if(expect_far) EXPECT_GT(e.far_nodes, 0) << "the far field was never used: the test would prove nothing";
+}
+
+} // namespace
+
+TEST(FarField, RandomModelsStayWithinTheBound)
+{
+  const Centres c = random_cube(3000, 1);
+  for(int order : {4, 6, 10})
+    for(double bound : {1e-3, 1e-5, 1e-7}) expect_within_bound(c, bound, order, bound >= 1e-5);
+}
+
+TEST(FarField, FittedLikeModelsWithLargeCancellingWeightsStayWithinTheBound)
+{
+  const Centres c = fitted_like(6000, 2);
+  for(int order : {6, 10})
+    for(double bound : {1e-2, 1e-4, 1e-7}) expect_within_bound(c, bound, order, bound >= 1e-4);
+}
+
+TEST(FarField, EstimateBoundsTheMeasuredErrorOfEveryNode)
+{
+  // The acceptance rule rests on the estimate: check it node by node, on a sphere around each node.
+  const Centres c = fitted_like(3000, 3);
+  for(int order : {4, 8}) {
+    const Cubic_treecode t(c.view(), options(1e-7, order));
+    std::size_t checked = 0;
+    for(std::size_t i = 0; i < t.number_of_nodes(); ++i) {
+      const auto f = t.node_facts(i);
+      const auto ctr = t.node_centre(i);
+      if(!(f[2] > 0)) continue;  // not expanded
+      for(double ratio : {0.5, 0.3, 0.15}) {
+        const double r = f[0] / ratio;
+        const double est = t.node_error_estimate(i, r);
+        for(int k = 0; k < 64; ++k) {
+          const double zc = 1 - 2 * (k + 0.5) / 64, rr = std::sqrt(1 - zc * zc), ph = 2.39996 * k;
+          const auto ed = t.node_expansion_and_direct(i, ctr[0] + r * rr * std::cos(ph), ctr[1] + r * rr * std::sin(ph),
+                                                       ctr[2] + r * zc);
+          EXPECT_LE(std::abs(ed.first - ed.second), est + 1e-14 * c.abs_weight_sum()) << "node " << i << " t " << ratio;
+        }
+        ++checked;
+      }
+    }
+    EXPECT_GT(checked, 10u);
+  }
+}
+
+TEST(FarField, DegenerateLayouts)
+{
+  std::mt19937 rng(4);
+  std::uniform_real_distribution<double> u(-0.3, 0.3);
+  std::normal_distribution<double> g(0, 1);
+  Centres plane, line, duplicates, cluster;
+  for(int i = 0; i < 2000; ++i) {
+    plane.add(u(rng), u(rng), 0.1, g(rng));
+    const double s = u(rng);
+    line.add(s, 2 * s, -s, g(rng));
+    duplicates.add(0.1 * (i % 3), 0.05, -0.1, g(rng));  // three points, each repeated
+    cluster.add(1e-4 * u(rng), 1e-4 * u(rng), 1e-4 * u(rng), g(rng));
+  }
+  cluster.add(0.4, 0.4, 0.4, 1.0);  // one huge cluster and one far point
+  for(Centres* c : {&plane, &line, &duplicates, &cluster}) {
+    project_side_conditions(*c);
+    for(double bound : {1e-3, 1e-7}) {
+      const Cubic_treecode t(c->view(), options(bound, 6));
+      const Errors e = measure(*c, t, queries(*c, 6));
+      EXPECT_LE(e.value, bound);
+      EXPECT_LE(e.gradient, bound);
+    }
+  }
+}
+
+TEST(FarField, EmptyAndTinySets)
+{
+  Centres none;
+  const Cubic_treecode t0(none.view(), options(1e-7, 6));
+  EXPECT_EQ(t0.value(0.1, 0.2, 0.3), 0.0);
+  Centres one;
+  one.add(0.1, 0.2, 0.3, 2.0);
+  const Cubic_treecode t1(one.view(), options(1e-7, 6));
+  EXPECT_NEAR(t1.value(0.1, 0.2, 1.3), 2.0, 1e-15);
+  EXPECT_EQ(t1.value(0.1, 0.2, 0.3), 0.0);
+}
+
+namespace {
+
+Function fitted_sphere(const VI::Evaluation_options& o)
+{
+  const Constraints c = sphere_signed_distance(800, 1.0, 0.02, {{3, -1, 2}});
+  const Function exact(c.points, c.values);
+  return Function(exact.model(), o);
+}
+
+} // namespace
+
+TEST(FarFieldFunctor, FastAndExactPathsAgreeToTheBound)
+{
+  for(double bound : {1e-4, 1e-7}) {
+    const Function f = fitted_sphere(VI::Evaluation_options().error_bound(bound).far_field_min_centers(0).force_far_field(true).order(6));
+    ASSERT_TRUE(f.uses_far_field());
+    const double diag = f.model().scale;
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> u(-1.6, 1.6);
+    double ev = 0, eg = 0;
+    std::vector<K::Point_3> pts;
+    for(int i = 0; i < 300; ++i) pts.emplace_back(3 + u(rng), -1 + u(rng), 2 + u(rng));
+    for(std::size_t i = 0; i < f.model().size(); i += 97)  // on the centres
+      pts.emplace_back(f.model().origin[0] + diag * f.model().cx[i], f.model().origin[1] + diag * f.model().cy[i],
+                       f.model().origin[2] + diag * f.model().cz[i]);
+    for(const auto& p : pts) {
+      const auto a = f.value_and_gradient(p), b = f.exact_value_and_gradient(p);
+      ev = std::max({ev, std::abs(f(p) - f.exact_value(p)), std::abs(a.first - b.first)});
+      eg = std::max(eg, std::sqrt((a.second - b.second).squared_length()));
+      EXPECT_NEAR(a.first, f(p), 2 * bound * diag);
+    }
+    EXPECT_LE(ev, bound * diag * 1.0001 + 1e-12 * diag);
+    EXPECT_LE(eg, bound * 1.0001 + 1e-12);
+    // Batch evaluation gives operator()'s values.
+    const std::vector<double> batch = f.evaluate(pts);
+    for(std::size_t i = 0; i < pts.size(); ++i) EXPECT_EQ(batch[i], f(pts[i]));
+  }
+}
+
+TEST(FarFieldFunctor, SmallModelsAndZeroBoundSumDirectly)
+{
+  const Function d = fitted_sphere(VI::Evaluation_options());
+  EXPECT_FALSE(d.uses_far_field());
+  const Function z = fitted_sphere(VI::Evaluation_options().error_bound(0).far_field_min_centers(0).force_far_field(true));
+  EXPECT_FALSE(z.uses_far_field());
+  const K::Point_3 p(3.2, -0.9, 2.5);
+  EXPECT_EQ(d(p), d.exact_value(p));
+  EXPECT_EQ(z(p), z.exact_value(p));
+  EXPECT_THROW(fitted_sphere(VI::Evaluation_options().error_bound(-1)), VI::Invalid_input_error);
+}
+
+TEST(FarFieldFunctor, ConcurrentFirstCallsBuildOneHierarchyAndAgree)
+{
+  const Function f = fitted_sphere(VI::Evaluation_options().error_bound(1e-5).far_field_min_centers(0).force_far_field(true).order(6));
+  std::vector<K::Point_3> pts;
+  std::mt19937 rng(8);
+  std::uniform_real_distribution<double> u(-1.5, 1.5);
+  for(int i = 0; i < 400; ++i) pts.emplace_back(3 + u(rng), -1 + u(rng), 2 + u(rng));
+  std::vector<std::vector<double>> out(4, std::vector<double>(pts.size()));
+  std::vector<std::thread> threads;
+  for(int t = 0; t < 4; ++t)
+    threads.emplace_back([&, t] {
+      const Function copy = f;  // copies share the hierarchy
+      for(std::size_t i = 0; i < pts.size(); ++i) out[t][i] = (t % 2) ? copy(pts[i]) : CGAL::to_double(copy.value_and_gradient(pts[i]).first);
+    });
+  for(auto& th : threads) th.join();
+  for(std::size_t i = 0; i < pts.size(); ++i) {
+    EXPECT_EQ(out[1][i], out[3][i]);
+    EXPECT_EQ(out[0][i], out[2][i]);
+    EXPECT_EQ(out[1][i], f(pts[i]));
+  }
 }
