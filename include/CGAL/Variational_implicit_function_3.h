@@ -236,6 +236,12 @@ private:
       const Tree& t = tree();
       return options.force_far_field() || t.predicted_work() < 0.7;
     }
+    // The gradient's far path costs about four times the value's (measured 0.7-0.9x of direct
+    // summation where values gain 1.4-2.6x): only where the far field does little direct work.
+    bool use_tree_for_gradient() const
+    {
+      return use_tree() && (options.force_far_field() || tree().predicted_work() < 0.25);
+    }
     // The hierarchy, built on first use (thread-safe) and shared by every copy of the functor.
     const Tree& tree() const
     {
@@ -259,7 +265,7 @@ private:
     {
       const auto& c = model.polynomial;
       Variational_implicit_3::internal::Value_and_gradient g =
-          (!exact && use_tree()) ? tree().value_and_gradient(ux, uy, uz)
+          (!exact && use_tree_for_gradient()) ? tree().value_and_gradient(ux, uy, uz)
                                  : Variational_implicit_3::internal::cubic_sum_and_gradient(view(), ux, uy, uz);
       g.value += c[0] + c[1] * ux + c[2] * uy + c[3] * uz;
       g.gx += c[1];

@@ -126,7 +126,7 @@ public:
     std::size_t leaf_size = 64;   ///< nodes of at most this many centres are never split
     /// A node is expanded only if it has at least this many centres per coefficient of its value
     /// expansion (below, direct summation of its centres with SIMD is cheaper than the expansion).
-    double centres_per_coefficient = 1.5;
+    double centres_per_coefficient = 3;
   };
 
   /// Builds the hierarchy over the centres of `c` (copied, in tree order).
@@ -152,7 +152,8 @@ public:
   /// The evaluator's options.
   const Options& options() const { return options_; }
   /// The predicted work of a value evaluation relative to direct summation over all centres (a far
-  /// node counts as half its number of coefficients), averaged over deterministic sample points:
+  /// node counts as twice its number of coefficients, as measured by bench_farfield), averaged over
+  /// deterministic sample points:
   /// half near centres (1% of the diagonal away), half in the centres' bounding box.
   double predicted_work() const { return predicted_work_; }
   /// The number of nodes of the hierarchy.
@@ -526,7 +527,7 @@ private:
         for(int a = 0; a < 3; ++a) q[a] = lo[a] + (hi[a] - lo[a]) * uniform();
       }
       const auto c = traversal_counts(q[0], q[1], q[2]);
-      work += double(c.second) + double(c.first) * value_block_size() / 2.0;
+      work += double(c.second) + double(c.first) * value_block_size() * 2.0;
     }
     predicted_work_ = work / (double(samples) * double(total_));
   }
