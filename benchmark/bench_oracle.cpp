@@ -11,6 +11,7 @@
 #include <benchmark/benchmark.h>
 
 #include <chrono>
+#include <ctime>
 #include <cmath>
 #include <fstream>
 #include <map>
@@ -107,6 +108,7 @@ void BM_batch(benchmark::State& state)
   const Oracle& o = oracle(m);
   const auto& p = points(m);
   double checksum = 0;
+  const std::clock_t c0 = std::clock(); // process CPU time, all threads
   for(auto _ : state) {
     if(What == 0) { auto r = o.distances(p); checksum = r[0]; }
     if(What == 1) { auto r = o.winding_numbers(p); checksum = r[0]; }
@@ -114,6 +116,8 @@ void BM_batch(benchmark::State& state)
     if(What == 3) { auto r = o.queries(p); checksum = r[0].winding_number; }
     benchmark::DoNotOptimize(checksum);
   }
+  // on a shared machine wall time includes waiting; process CPU / cores is what an idle machine gives
+  state.counters["process_cpu_s"] = double(std::clock() - c0) / CLOCKS_PER_SEC / double(state.iterations());
   state.SetItemsProcessed(static_cast<int64_t>(state.iterations() * p.size()));
   label(state, m);
 }
@@ -134,6 +138,27 @@ void BM_sequential(benchmark::State& state)
     }
     benchmark::DoNotOptimize(s);
   }
+  state.SetItemsProcessed(static_cast<int64_t>(state.iterations() * n));
+  label(state, m);
+}
+
+// Baseline: CGAL's AABB tree (accelerate_distance_queries) on the same points, one thread.
+void BM_distance_cgal_aabb_1thread(benchmark::State& state)
+{
+  const int m = static_cast<int>(state.range(0));
+  const Oracle& o = oracle(m);
+  const auto& tree = o.aabb_tree();
+  const auto& p = points(m);
+  const std::size_t n = 20000;
+  double s = 0, max_diff = 0;
+  for(auto _ : state) {
+    for(std::size_t i = 0; i < n; ++i) s += CGAL::to_double(tree.squared_distance(p[i]));
+    benchmark::DoNotOptimize(s);
+  }
+  for(std::size_t i = 0; i < 2000; ++i)
+    max_diff = std::max(max_diff, std::abs(std::sqrt(CGAL::to_double(tree.squared_distance(p[i]))) -
+                                           CGAL::to_double(o.distance(p[i]))));
+  state.counters["max_diff_vs_oracle"] = max_diff;
   state.SetItemsProcessed(static_cast<int64_t>(state.iterations() * n));
   label(state, m);
 }
@@ -177,6 +202,7 @@ BENCHMARK_TEMPLATE(BM_batch, 3)->Name("BM_sign_query_1e6_batch")->Arg(0)->Arg(1)
 BENCHMARK_TEMPLATE(BM_sequential, 0)->Name("BM_distance_1thread")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK_TEMPLATE(BM_sequential, 1)->Name("BM_winding_number_1thread")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK_TEMPLATE(BM_sequential, 2)->Name("BM_signed_distance_1thread")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_distance_cgal_aabb_1thread)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(BM_winding_vs_brute_force)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 BENCHMARK_MAIN();

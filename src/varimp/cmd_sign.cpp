@@ -13,6 +13,7 @@
 #include <charconv>
 #include <cstdio>
 #include <fstream>
+#include <iostream>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -63,7 +64,19 @@ int run(const std::vector<std::string>& args)
 {
   varimp::Arguments a(args, {}, {});
   a.expect_positional(2, "MESH POINTS.xyz");
-  const VI::Triangle_soup<K> soup = VI::read_triangle_soup<K>(a.positional()[0]);
+  VI::Triangle_soup<K> soup;
+  {
+    // CGAL's readers print their own diagnostics on std::cerr; the tool prints one line of its own
+    std::ostringstream swallowed;
+    std::streambuf* saved = std::cerr.rdbuf(swallowed.rdbuf());
+    try {
+      soup = VI::read_triangle_soup<K>(a.positional()[0]);
+    } catch(...) {
+      std::cerr.rdbuf(saved);
+      throw;
+    }
+    std::cerr.rdbuf(saved);
+  }
   const std::vector<K::Point_3> points = read_points(a.positional()[1]);
   const VI::Mesh_oracle_3<> oracle(soup);
   const auto answers = oracle.queries(points);

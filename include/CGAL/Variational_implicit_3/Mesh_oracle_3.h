@@ -133,11 +133,16 @@ void parallel_for_index(std::size_t n, const F& f, std::size_t grain = 256)
 ///   first use, through `aabb_tree()` (ray queries, intersections, ...).
 /// - The generalized winding number w(q) = (1/4 pi) sum of the triangles' signed solid angles is
 ///   evaluated hierarchically (Barill et al. 2018): a binary BVH over the triangles (leaves of at most
-///   8), each node with order-1 and order-2 far-field terms about its area-weighted centre, used when
-///   the query is farther than beta (default 2) node radii from the centre; nearer triangles are
-///   summed exactly (Van Oosterom & Strackee). A query costs O(log n) node visits. Measured accuracy
-///   at beta = 2 (max |fast - exact| over random points of the bounding box, 1.2x enlarged):
-///   about 2e-3 on spot (5.9k faces) and 3e-3 on nefertiti (100k faces); median about 1e-5.
+///   8), each node with the order-1 (dipole), order-2 and order-3 terms of the far-field expansion
+///   about its area-weighted centre, used when the query is farther than beta (default 2) node radii
+///   from the centre; nearer triangles are summed exactly (Van Oosterom & Strackee). A query costs
+///   O(log n) node visits (about 100 visits and 10-20 exact triangles on 100k faces).
+///   Measured accuracy at beta = 2, max |fast - exact| over random points of the 1.2x bounding box:
+///   2.6e-3 to 5.8e-3 on spot, fandisk, rocker-arm, cheburashka, homer, nefertiti, stanford-bunny
+///   (median about 1e-3 on nefertiti); beta = 2.5: 2.2e-3, beta = 3: 9e-4 (nefertiti). The worst case
+///   is a point at the centre of a sphere, where all node errors add up: 3e-2 at beta = 2. Every
+///   point of the six closed test meshes farther than 1e-4 of the diagonal from the surface got the
+///   same inside answer as `Side_of_triangle_mesh` (180k points).
 ///   Answers are deterministic (sequential per query; batches write each answer in place).
 /// - Inside means oriented winding number >= 1/2.
 ///

@@ -3,9 +3,9 @@
 //
 // Internal: the generalized winding number of a triangle soup (Jacobson et al. 2013) evaluated
 // hierarchically in the manner of Barill et al. 2018 ("Fast winding numbers for soups and clouds"):
-// a bounding-volume hierarchy over the triangles, each node carrying the order-1 (dipole) and order-2
-// terms of the Taylor expansion of sum_t sign_t * area_t n_t . (x - q) / |x - q|^3 about its
-// area-weighted centre; a node whose centre is farther than beta * radius from the query is summed
+// a bounding-volume hierarchy over the triangles, each node carrying the order-1 (dipole), order-2 and
+// order-3 terms of the Taylor expansion of sum_t sign_t * area_t n_t . (x - q) / |x - q|^3 about its
+// area-weighted centre (order 3 uses each triangle's exact second moment); a node whose centre is farther than beta * radius from the query is summed
 // with its expansion, every other triangle exactly (Van Oosterom & Strackee solid angle).
 // Two sets of signs are carried: +1 for every face ("raw", as the faces give it) and the oriented
 // signs chosen by the oracle; one traversal can evaluate either or both.
