@@ -23,18 +23,19 @@ int run(const std::vector<std::string>& args)
   const VI::internal::Thread_limit limit(int(a.integer("--threads", 0)));
   const auto f = VI::read_VIF<K>(a.positional()[0]);
   const auto points = varimp::read_xyz<K::Point_3>(a.positional()[1]);
-  // Direct summation is the only evaluation path in this build, so --exact changes nothing yet.
-  const bool gradient = a.has("--gradient");
+  // Without --exact, large models may evaluate far clusters of centres through the treecode (within
+  // the functor's error bound, 1e-7 of the diagonal); --exact sums directly over every centre.
+  const bool gradient = a.has("--gradient"), exact = a.has("--exact");
   std::vector<std::string> lines(points.size());
   VI::internal::parallel_for_ranges(points.size(), 64, [&](std::size_t b, std::size_t e) {
     for(std::size_t i = b; i < e; ++i) {
       if(gradient) {
         // The value column is operator()'s, identical with and without --gradient.
-        const K::Vector_3 g = f.gradient(points[i]);
-        lines[i] = varimp::exact(f(points[i])) + ' ' + varimp::exact(g.x()) + ' ' + varimp::exact(g.y()) + ' ' +
+        const K::Vector_3 g = exact ? f.exact_value_and_gradient(points[i]).second : f.gradient(points[i]);
+        lines[i] = varimp::exact(exact ? f.exact_value(points[i]) : f(points[i])) + ' ' + varimp::exact(g.x()) + ' ' + varimp::exact(g.y()) + ' ' +
                    varimp::exact(g.z());
       } else {
-        lines[i] = varimp::exact(f(points[i]));
+        lines[i] = varimp::exact(exact ? f.exact_value(points[i]) : f(points[i]));
       }
     }
   });
