@@ -5,6 +5,7 @@
 #include "json.h"
 #include "mesh_output.h"
 #include "output_file.h"
+#include "render_model.h"
 
 #include <CGAL/Variational_implicit_3/IO.h>
 #include <CGAL/Variational_implicit_3/Mesh_oracle_3.h>
@@ -65,7 +66,9 @@ int run(const std::vector<std::string>& args)
   const varimp::Arguments a(args, valued, {"--require-convergence", "--quiet"});
   a.expect_positional(1, "one MESH file");
   if(!a.has("-o")) throw varimp::Usage_error("the output model needs -o MODEL.vif");
-  if(a.has("--montage")) throw varimp::Usage_error("--montage is not available in this build yet");
+  const std::string montage = a.text("--montage");
+  if(a.has("--montage") && (montage.size() < 4 || montage.substr(montage.size() - 4) != ".png"))
+    throw varimp::Usage_error("--montage writes a PNG picture: give it a name ending in .png");
   const auto start = std::chrono::steady_clock::now();
 
   VI::Fitting_options o;
@@ -89,6 +92,10 @@ int run(const std::vector<std::string>& args)
     return true;
   });
 
+  std::vector<std::pair<VI::Fitting_iteration, VI::Cubic_rbf_model>> frames;  // for --montage
+  if(a.has("--montage"))
+    o.model_callback([&](const VI::Fitting_iteration& it, const VI::Cubic_rbf_model& m) { frames.emplace_back(it, m); });
+
   const VI::Triangle_soup<K> soup = VI::read_triangle_soup<K>(a.positional()[0]);
   const auto t_oracle = std::chrono::steady_clock::now();
   const VI::Mesh_oracle_3<VI::Triangle_soup<K>, K> oracle(soup);
@@ -109,6 +116,25 @@ int run(const std::vector<std::string>& args)
     varimp::write_mesh(a.text("--mesh"), mesh);
     mesh_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_mesh).count();
   }
+  if(a.has("--montage")) {  // up to 6 iterations, evenly spread, first and last included (Yngve & Turk's Fig. 1)
+    std::vector<varimp::V3> input_points;
+    for(const auto& p : soup.points) input_points.push_back({{p.x(), p.y(), p.z()}});
+    const varimp::View view = varimp::view_of(input_points);
+    const std::size_t n = frames.size(), shown = (std::min)(n, std::size_t(6));
+    std::vector<varimp::Image> tiles;
+    for(std::size_t k = 0; k < shown; ++k) {
+      const auto& fr = frames[shown == 1 ? n - 1 : k * (n - 1) / (shown - 1)];
+      varimp::Image tile(256, 256);
+      try {
+        const CGAL::Variational_implicit_function_3<K> g(fr.second);
+        tile = varimp::render(varimp::render_mesh_of(g, 0.02), view, 256, 256);
+      } catch(const VI::Error&) {  // an early iteration may have nothing to mesh: leave the tile blank
+      }
+      varimp::draw_label(tile, 6, 6, std::to_string(fr.first.iteration) + ":" + std::to_string(fr.first.centers));
+      tiles.push_back(tile);
+    }
+    varimp::write_png(montage, varimp::montage(tiles, shown > 4 ? 3 : int(shown)));
+  }
   const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if(a.has("--report")) write_report(a.text("--report"), report, mesh_seconds, total);
   if(!quiet)
@@ -125,7 +151,8 @@ int run(const std::vector<std::string>& args)
 const varimp::Register_command reg("fit",
   {"  varimp fit MESH -o MODEL.vif [--tolerance REL] [--max-centers N] [--max-iterations K] [--time-budget SEC]\n"
    "             [--offset REL] [--seed S] [--threads T] [--require-convergence] [--report REPORT.json]\n"
-   "             [--mesh OUT_MESH [--facet-distance REL] [--facet-size REL] [--angle DEG]] [--quiet]\n"
+   "             [--mesh OUT_MESH [--facet-distance REL] [--facet-size REL] [--angle DEG]] [--montage PICTURE.png]\n"
+   "             [--quiet]\n"
    "      fit a variational implicit surface to a mesh (exit 3 with --require-convergence if not converged)",
    run});
 

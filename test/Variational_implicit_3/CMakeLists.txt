@@ -56,8 +56,16 @@ add_test(NAME compile.refuses_exact_constructions_kernel
 set_tests_properties(compile.refuses_exact_constructions_kernel PROPERTIES
   LABELS compile PASS_REGULAR_EXPRESSION "needs a kernel whose number type has a square root")
 
-# area: into CGAL workflows (compare, mesh with both meshers and volumes, csg, render, montage)
+# area: into CGAL workflows (meshers incl. Mesh_3, CSG, morph; the one test binary that compiles Mesh_3)
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test_workflows.cpp)
+  varimp_test_suite(test_workflows workflows test_workflows.cpp)
+endif()
 if(TARGET varimp AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test_workflows_cli.cpp)
   varimp_test_suite(test_workflows_cli cli test_workflows_cli.cpp)
   add_dependencies(test_workflows_cli varimp)
+  find_package(PNG QUIET)
+  if(TARGET PNG::PNG)  # to read back what varimp render and fit --montage draw
+    target_link_libraries(test_workflows_cli PRIVATE PNG::PNG)
+    target_compile_definitions(test_workflows_cli PRIVATE VARIMP_TEST_HAVE_PNG)
+  endif()
 endif()

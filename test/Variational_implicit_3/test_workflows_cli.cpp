@@ -6,11 +6,17 @@
 
 #include <gtest/gtest.h>
 
+#ifdef VARIMP_TEST_HAVE_PNG
+#  include <png.h>
+#endif
+
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <iterator>
+#include <set>
 #include <sstream>
 #include <string>
 #include <sys/wait.h>
@@ -280,5 +286,117 @@ TEST_F(Workflow, MeshRefusesBadInputWithoutHanging)
   EXPECT_FALSE(exists(dir + "/x.off"));
   EXPECT_FALSE(exists(dir + "/v.mesh"));
 }
+
+// ---------------------------------------------------------------------------------------------- csg
+
+TEST_F(Workflow, CsgOfTwoFittedSpheresLiesOnTheInputs)
+{
+  const Soup a = sphere(1.0, 32), b = sphere(1.0, 32, Kernel::Point_3(1, 0, 0));
+  const std::string ma = dir + "/a.vif", mb = dir + "/b.vif";
+  ASSERT_EQ(run("fit " + off("a.off", a) + " -o " + ma + " --tolerance 4e-3 --quiet").status, 0);
+  ASSERT_EQ(run("fit " + off("b.off", b) + " -o " + mb + " --tolerance 4e-3 --quiet").status, 0);
+  const std::string both = off("both.off", merged(a, b));
+  for(const std::string op : {"union", "intersection", "difference"}) {
+    const std::string out = dir + "/" + op + ".off";
+    const Result r = run("csg " + op + " " + ma + " " + mb + " -o " + out + " --facet-size 0.05");
+    ASSERT_EQ(r.status, 0) << r.err;
+    const std::string json = compare(both, out);
+    EXPECT_EQ(json_value(json, "closed_other"), 1) << op;
+    EXPECT_EQ(json_value(json, "components_other"), 1) << op;
+    EXPECT_EQ(json_value(json, "euler_other"), 2) << op;
+    // Every point of the result lies on one of the input spheres (diagonal of both: sqrt(17)).
+    EXPECT_LT(json_value(json, "hausdorff_other_to_ref"), 0.006) << op << json;
+  }
+  ASSERT_EQ(run("csg blend " + ma + " " + mb + " -o " + dir + "/blend.off --radius 0.05 --facet-size 0.05 --facet-distance 3e-3").status, 0);
+  ASSERT_EQ(run("csg morph " + ma + " " + mb + " -o " + dir + "/morph.off -t 0.5 --facet-size 0.05 --facet-distance 3e-3").status, 0);
+  EXPECT_EQ(json_value(compare(both, dir + "/morph.off"), "components_other"), 1);
+  EXPECT_EQ(run("csg xor " + ma + " " + mb + " -o " + dir + "/x.off").status, 2);
+  EXPECT_EQ(run("csg blend " + ma + " " + mb + " -o " + dir + "/x.off").status, 2);
+  expect_clean_failure(run("csg union " + ma + " " + dir + "/missing.vif -o " + dir + "/x.off"), 1, "missing.vif");
+  EXPECT_FALSE(exists(dir + "/x.off"));
+}
+
+// ---------------------------------------------------------------------------------------------- render
+
+#ifdef VARIMP_TEST_HAVE_PNG
+struct Picture
+{
+  int width = 0, height = 0;
+  std::vector<unsigned char> rgb;
+  bool ok = false;
+};
+
+Picture read_png(const std::string& path)
+{
+  Picture p;
+  png_image image;
+  std::memset(&image, 0, sizeof image);
+  image.version = PNG_IMAGE_VERSION;
+  if(!png_image_begin_read_from_file(&image, path.c_str())) return p;
+  image.format = PNG_FORMAT_RGB;
+  p.rgb.resize(PNG_IMAGE_SIZE(image));
+  if(!png_image_finish_read(&image, nullptr, p.rgb.data(), 0, nullptr)) return p;
+  p.width = int(image.width);
+  p.height = int(image.height);
+  p.ok = true;
+  return p;
+}
+
+// The share of pixels that differ from the corner's colour, and the number of distinct greys.
+std::pair<double, std::size_t> coverage(const Picture& p)
+{
+  std::size_t object = 0;
+  std::set<int> shades;
+  for(std::size_t i = 0; i < p.rgb.size(); i += 3) {
+    const int dr = std::abs(int(p.rgb[i]) - int(p.rgb[0])), dg = std::abs(int(p.rgb[i + 1]) - int(p.rgb[1]));
+    if(dr + dg > 30) ++object;
+    shades.insert(p.rgb[i] + 256 * p.rgb[i + 1]);
+  }
+  return {double(object) / double(p.rgb.size() / 3), shades.size()};
+}
+
+TEST_F(Workflow, RenderDrawsAShadedPictureOfTheRightSize)
+{
+  const std::string mesh = off("t.off", torus(1.0, 0.35, 48, 24));
+  const std::string model = dir + "/t.vif";
+  ASSERT_EQ(run("fit " + mesh + " -o " + model + " --tolerance 5e-3 --quiet").status, 0);
+  for(const std::string& input : {mesh, model}) {
+    const std::string png = dir + "/p.png";
+    const Result r = run("render " + input + " -o " + png + " --size 160 120");
+    ASSERT_EQ(r.status, 0) << r.err;
+    const Picture p = read_png(png);
+    ASSERT_TRUE(p.ok) << input;
+    EXPECT_EQ(p.width, 160);
+    EXPECT_EQ(p.height, 120);
+    const auto c = coverage(p);
+    EXPECT_GT(c.first, 0.1) << input;   // the torus is there
+    EXPECT_LT(c.first, 0.9) << input;   // and the background too
+    EXPECT_GT(c.second, 50u) << input;  // shaded, not flat
+  }
+  EXPECT_EQ(run("render " + mesh + " -o " + dir + "/p.jpg").status, 2);
+  EXPECT_EQ(run("render " + mesh + " -o " + dir + "/q.png --size 0 10").status, 2);
+  expect_clean_failure(run("render " + file("v9.vif", "VIF 9\n") + " -o " + dir + "/q.png"), 1, "version");
+  EXPECT_FALSE(exists(dir + "/q.png"));
+}
+
+TEST_F(Workflow, FitMontageShowsTheIterations)
+{
+  const std::string mesh = off("t.off", torus(1.0, 0.35, 48, 24));
+  const std::string png = dir + "/m.png", report = dir + "/r.json";
+  const Result r = run("fit " + mesh + " -o " + dir + "/t.vif --tolerance 2e-3 --quiet --report " + report + " --montage " + png);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const Picture p = read_png(png);
+  ASSERT_TRUE(p.ok);
+  const std::string json = slurp(report);
+  std::size_t iterations = 0;
+  for(std::size_t at = json.find("{\"iteration\":"); at != std::string::npos; at = json.find("{\"iteration\":", at + 1)) ++iterations;
+  const std::size_t tiles = std::min<std::size_t>(iterations, 6);
+  ASSERT_GE(tiles, 1u) << json;
+  EXPECT_EQ(p.width, 256 * int(tiles > 4 ? 3 : tiles));  // up to 4 in a row, 5 or 6 in two rows of 3
+  EXPECT_EQ(p.height, 256 * (tiles > 4 ? 2 : 1));
+  EXPECT_GT(coverage(p).first, 0.05);
+  EXPECT_EQ(run("fit " + mesh + " -o " + dir + "/u.vif --montage " + dir + "/m.gif").status, 2);
+}
+#endif
 
 } // namespace

@@ -6,6 +6,7 @@
 #ifndef CGAL_VARIATIONAL_IMPLICIT_3_FITTING_OPTIONS_H
 #define CGAL_VARIATIONAL_IMPLICIT_3_FITTING_OPTIONS_H
 
+#include <CGAL/Variational_implicit_3/Cubic_rbf_model.h>
 #include <CGAL/Variational_implicit_3/read_triangle_soup.h>
 
 #include <array>
@@ -23,7 +24,9 @@ struct Fitting_iteration
 {
   std::size_t iteration = 0;    ///< 1, 2, ...
   std::size_t centers = 0;      ///< centres of the function measured
-  double max_error = 0;         ///< max distance from a surface sample to the zero set (first order, |f|/|∇f|), relative to the diagonal
+  double max_error = 0;         ///< the larger of the two below: a two-sided (Hausdorff) estimate, relative to the diagonal
+  double max_surface_error = 0; ///< input -> zero set: max over fresh surface samples of |f|/|∇f| (first-order distance)
+  double max_zero_set_error = 0;///< zero set -> input: max distance to the mesh of zero-set points (grid-edge crossings)
   double mean_error = 0;        ///< mean of the same
   std::size_t sign_errors = 0;  ///< volume samples farther than the tolerance from the mesh where f has the wrong sign
   double seconds = 0;           ///< wall time since the fit started
@@ -87,6 +90,14 @@ public:
   /// The per-iteration callback.
   Fitting_options& callback(Callback c) { callback_ = std::move(c); return *this; }
 
+  /// Receives each iteration's figures and its function as a complete model (bounding sphere, inner
+  /// points, tolerance = that iteration's maximum error), e.g. to draw the fit's progress.
+  typedef std::function<void(const Fitting_iteration&, const Cubic_rbf_model&)> Model_callback;
+  /// Called after every iteration, before `callback()`, with that iteration's function (building it
+  /// copies the centres: leave unset when not needed).
+  Fitting_options& model_callback(Model_callback c) { model_callback_ = std::move(c); return *this; }
+  const Model_callback& model_callback() const { return model_callback_; } ///< see the setter
+
   double tolerance() const { return tolerance_; }                ///< see the setter
   std::size_t max_centers() const { return max_centers_; }       ///< see the setter
   std::size_t max_iterations() const { return max_iterations_; } ///< see the setter
@@ -105,6 +116,7 @@ private:
   unsigned long seed_ = 0;
   int threads_ = 0;
   Callback callback_;
+  Model_callback model_callback_;
 };
 
 } // namespace Variational_implicit_3

@@ -14,6 +14,7 @@
 #include <CGAL/Variational_implicit_3/internal/Dense_cubic_rbf_solver.h>
 #include <CGAL/Variational_implicit_3/internal/Point_hash_grid.h>
 #include <CGAL/Variational_implicit_3/internal/Surface_sampler.h>
+#include <CGAL/Variational_implicit_3/internal/Validation_grid.h>
 #include <CGAL/Variational_implicit_3/internal/cubic_kernel_sum.h>
 #include <CGAL/Variational_implicit_3/internal/parallel.h>
 #include <CGAL/Variational_implicit_3/internal/thread_limit.h>
@@ -111,6 +112,7 @@ public:
     sampler_ = &sampler;
     rim_ = std::make_unique<Point_hash_grid>(rim_radius);
     for(const Vec3& p : sampler.boundary_points(rim_radius / 4)) rim_->insert(p);
+    build_validation_grid();
     seed_constraints();
     report_.seconds_oracle += seconds_since(t_oracle);
 
@@ -139,6 +141,8 @@ public:
       fi.iteration = it;
       fi.centers = solver_.size();
       fi.max_error = m.max_error;
+      fi.max_surface_error = m.max_surface_error;
+      fi.max_zero_set_error = m.max_zero_set_error;
       fi.mean_error = m.mean_error;
       fi.sign_errors = m.sign_errors.size();
       fi.seconds = seconds_since(start_);
@@ -154,6 +158,14 @@ public:
         report_.sign_errors = m.sign_errors.size();
         report_.centers = solver_.size();
         report_.worst = worst_locations(m);
+      }
+      if(options_.model_callback()) {  // this iteration's function, complete (see Fitting_options)
+        Cubic_rbf_model snapshot = model_of(f);
+        const double reached = report_.max_error;
+        report_.max_error = m.max_error;
+        finish(snapshot);
+        report_.max_error = reached;
+        options_.model_callback()(fi, snapshot);
       }
       if(m.max_error <= tol_ && m.sign_errors.empty()) { report_.converged = true; report_.stop_reason = "converged"; break; }
       if(options_.callback() && !options_.callback()(fi)) { report_.stop_reason = "callback"; break; }
@@ -183,7 +195,9 @@ private:
   {
     std::vector<Candidate> surface;  // sorted by decreasing error
     std::vector<std::pair<Vec3, double>> sign_errors;  // point and its exact signed distance
-    double max_error = 0, mean_error = 0;
+    std::vector<Validation_grid::Disagreement> zero_set_errors;  // sorted by decreasing error
+    double max_surface_error = 0, max_zero_set_error = 0;
+    double max_error = 0, mean_error = 0;  // max_error: the larger of both directions
   };
 
   static double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
@@ -234,6 +248,70 @@ private:
       todo.swap(retry);
     }
     report_.dropped_offsets += todo.size();
+  }
+
+  // The grid of exact signed distances that checks the zero set against the mesh (Validation_grid.h):
+  // the input's box with a 3% margin, 64 cells along its longest side.
+  void build_validation_grid()
+  {
+    Vec3 lo = points_.front(), hi = points_.front();
+    for(const Vec3& p : points_)
+      for(int k = 0; k < 3; ++k) {
+        lo[k] = (std::min)(lo[k], p[k]);
+        hi[k] = (std::max)(hi[k], p[k]);
+      }
+    for(int k = 0; k < 3; ++k) {
+      lo[k] -= 0.03;
+      hi[k] += 0.03;
+    }
+    grid_ = std::make_unique<Validation_grid>(lo, hi, 64, [&](const std::vector<Vec3>& nodes, std::vector<double>& sd,
+                                                                std::vector<char>& trusted) {
+      std::vector<Point_3> q;
+      q.reserve(nodes.size());
+      for(const Vec3& p : nodes) q.push_back(user(p));
+      const auto answers = oracle_.queries(q);
+      sd.resize(nodes.size());
+      trusted.resize(nodes.size());
+      for(std::size_t i = 0; i < nodes.size(); ++i) {
+        const double d = CGAL::to_double(answers[i].distance) / diagonal_;
+        sd[i] = answers[i].inside ? -d : d;
+        trusted[i] = d > tol_ && !Oracle::is_ambiguous(answers[i].oriented_winding_number) && !near_rim(nodes[i]);
+      }
+    });
+  }
+
+  // Zero-set points far from the mesh: grid-edge crossings, moved onto the zero set by one Newton
+  // step, then measured against the mesh. Crossings whose closest mesh point is near a hole's rim do
+  // not count (the zero set must close the hole).
+  void measure_zero_set(const Current_function& f, const std::vector<double>& at_nodes, Measurement& m)
+  {
+    std::vector<Vec3> x = grid_->crossings(at_nodes, 40000);
+    const double h = grid_->spacing();
+    parallel_for_ranges(x.size(), 64, [&](std::size_t b, std::size_t e) {
+      for(std::size_t i = b; i < e; ++i) {
+        const Value_and_gradient g = f(x[i]);
+        const double g2 = g.gx * g.gx + g.gy * g.gy + g.gz * g.gz;
+        if(!(g2 > 1e-24)) continue;
+        const double t = -g.value / g2;
+        if(std::abs(t) * std::sqrt(g2) < h) x[i] = {{x[i][0] + t * g.gx, x[i][1] + t * g.gy, x[i][2] + t * g.gz}};
+      }
+    });
+    std::vector<Point_3> q;
+    q.reserve(x.size());
+    for(const Vec3& p : x) q.push_back(user(p));
+    const auto t_oracle = Clock::now();
+    const auto closest = oracle_.closest_points(q);
+    const auto inside = oracle_.are_inside(q);
+    report_.seconds_oracle += seconds_since(t_oracle);
+    for(std::size_t i = 0; i < x.size(); ++i) {
+      const Vec3 c = normalize(closest[i].first);
+      if(near_rim(c)) continue;
+      const double d = std::sqrt(squared_distance(x[i], c));
+      m.max_zero_set_error = (std::max)(m.max_zero_set_error, d);
+      if(d > select_fraction * tol_) m.zero_set_errors.push_back({x[i], inside[i] ? -d : d, d});
+    }
+    std::stable_sort(m.zero_set_errors.begin(), m.zero_set_errors.end(),
+                     [](const Validation_grid::Disagreement& a, const Validation_grid::Disagreement& b) { return a.error > b.error; });
   }
 
   // Well-spread surface points (farthest-point sampling of random ones, creases included) with
@@ -304,14 +382,24 @@ private:
     parallel_for_ranges(volume.size(), 64, [&](std::size_t b, std::size_t e) {
       for(std::size_t i = b; i < e; ++i) fv[i] = f.value(volume[i]);
     });
+    const auto& nodes = grid_->nodes();
+    std::vector<double> at_nodes(nodes.size());
+    parallel_for_ranges(nodes.size(), 64, [&](std::size_t b, std::size_t e) {
+      for(std::size_t i = b; i < e; ++i) at_nodes[i] = f.value(nodes[i]);
+    });
     report_.seconds_evaluate += seconds_since(t_eval);
 
     Measurement m;
     double sum = 0;
     for(const Candidate& x : surface) {
-      m.max_error = (std::max)(m.max_error, x.error);
+      m.max_surface_error = (std::max)(m.max_surface_error, x.error);
       sum += x.error;
     }
+    for(const auto& e : grid_->sign_errors(at_nodes)) m.sign_errors.emplace_back(e.p, e.signed_distance);
+    const auto t_zero = Clock::now();
+    measure_zero_set(f, at_nodes, m);
+    report_.seconds_evaluate += seconds_since(t_zero);
+    m.max_error = (std::max)(m.max_surface_error, m.max_zero_set_error);
     m.mean_error = surface.empty() ? 0.0 : sum / double(surface.size());
     for(std::size_t i = 0; i < volume.size(); ++i) {
       const auto& a = answers[i];
@@ -351,6 +439,15 @@ private:
         batch.insert(p);
         add_constraint(p, d);
         ++added;
+      }
+      std::size_t from_zero_set = 0;
+      for(const auto& e : m.zero_set_errors) {  // zero-set points far from the mesh get their exact value
+        if(from_zero_set >= budget / 4 || added >= budget) break;
+        if(!admissible(e.p)) continue;
+        batch.insert(e.p);
+        add_constraint(e.p, e.signed_distance);
+        ++added;
+        ++from_zero_set;
       }
       for(std::size_t i = 0; i < m.surface.size(); ++i) {
         const Candidate& c = m.surface[i];
@@ -454,6 +551,7 @@ private:
   double tol_ = 1e-3, delta_ = 1e-2;
   const Surface_sampler* sampler_ = nullptr;
   std::unique_ptr<Point_hash_grid> rim_;
+  std::unique_ptr<Validation_grid> grid_;
   Point_hash_grid constraints_grid_{1e-3};
   Dense_cubic_rbf_solver solver_;
   std::vector<Vec3> pending_points_;
