@@ -285,15 +285,20 @@ private:
   // not count (the zero set must close the hole).
   void measure_zero_set(const Current_function& f, const std::vector<double>& at_nodes, Measurement& m)
   {
-    std::vector<Vec3> x = grid_->crossings(at_nodes, 40000);
-    const double h = grid_->spacing();
-    parallel_for_ranges(x.size(), 64, [&](std::size_t b, std::size_t e) {
+    // Bisection along each crossed edge down to tol/10: a point of the zero set whatever the
+    // function does along the edge (linear interpolation or Newton steps can land off it).
+    const std::vector<Validation_grid::Crossing> edges = grid_->crossings(at_nodes, 40000);
+    std::vector<Vec3> x(edges.size());
+    const double precision = 0.1 * tol_;
+    parallel_for_ranges(edges.size(), 64, [&](std::size_t b, std::size_t e) {
       for(std::size_t i = b; i < e; ++i) {
-        const Value_and_gradient g = f(x[i]);
-        const double g2 = g.gx * g.gx + g.gy * g.gy + g.gz * g.gz;
-        if(!(g2 > 1e-24)) continue;
-        const double t = -g.value / g2;
-        if(std::abs(t) * std::sqrt(g2) < h) x[i] = {{x[i][0] + t * g.gx, x[i][1] + t * g.gy, x[i][2] + t * g.gz}};
+        Vec3 lo = edges[i].a, hi = edges[i].b;  // f(lo) and f(hi) differ in sign
+        const bool lo_negative = f.value(lo) < 0;
+        while(squared_distance(lo, hi) > precision * precision) {
+          const Vec3 mid{{(lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2, (lo[2] + hi[2]) / 2}};
+          ((f.value(mid) < 0) == lo_negative ? lo : hi) = mid;
+        }
+        x[i] = {{(lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2, (lo[2] + hi[2]) / 2}};
       }
     });
     std::vector<Point_3> q;
