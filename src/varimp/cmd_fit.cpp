@@ -38,7 +38,9 @@ void write_report(const std::string& path, const VI::Fitting_report& r, double m
     for(std::size_t i = 0; i < r.iterations.size(); ++i) {
       const auto& it = r.iterations[i];
       os << (i ? ",\n    " : "\n    ") << "{\"iteration\": " << it.iteration << ", \"centers\": " << it.centers
-         << ", \"max_error\": " << json_number(it.max_error) << ", \"mean_error\": " << json_number(it.mean_error)
+         << ", \"max_error\": " << json_number(it.max_error)
+         << ", \"max_surface_error\": " << json_number(it.max_surface_error)
+         << ", \"max_zero_set_error\": " << json_number(it.max_zero_set_error) << ", \"mean_error\": " << json_number(it.mean_error)
          << ", \"sign_errors\": " << it.sign_errors << ", \"seconds\": " << json_number(it.seconds) << "}";
     }
     os << "\n  ],\n  \"centers\": " << r.centers << ",\n  \"max_error\": " << json_number(r.max_error)
