@@ -79,6 +79,7 @@ public:
   /// \throws Variational_implicit_3::Invalid_input_error if the data is inconsistent (array sizes,
   ///         non-finite numbers, a non-positive scale).
   ///
+  /// \param model the centres, weights, polynomial, normalization, bounding sphere and inner points
   /// \param options how to evaluate (error bound of the far-field evaluation, when to use it).
   /// \throws Variational_implicit_3::Invalid_input_error also for a negative or non-finite error bound.
   explicit Variational_implicit_function_3(Model model,
@@ -92,6 +93,8 @@ public:
   ///
   /// \tparam PointRange a range of `Point_3`
   /// \tparam ValueRange a range of numbers convertible to `double`
+  /// \param points where the values are prescribed
+  /// \param values the value at each point (negative inside)
   /// \param report if not null, receives what the solve did (merged duplicates, residual, method).
   /// \throws Variational_implicit_3::Invalid_input_error for fewer than 4 distinct points, points
   ///         that are all coplanar, duplicate points with different values, non-finite numbers, or

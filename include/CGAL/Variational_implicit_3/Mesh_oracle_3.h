@@ -76,9 +76,9 @@ public:
 
   /// \name Getters
   /// @{
-  Orientation_handling orientation() const { return orientation_; }
-  double winding_number_beta() const { return beta_; }
-  bool exact_winding_number() const { return exact_; }
+  Orientation_handling orientation() const { return orientation_; } ///< see the setter
+  double winding_number_beta() const { return beta_; }               ///< see the setter
+  bool exact_winding_number() const { return exact_; }               ///< see the setter
   /// @}
 
 private:
