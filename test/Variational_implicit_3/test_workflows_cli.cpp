@@ -316,6 +316,27 @@ TEST_F(Workflow, CsgOfTwoFittedSpheresLiesOnTheInputs)
   EXPECT_FALSE(exists(dir + "/x.off"));
 }
 
+// ---------------------------------------------------------------------------------------------- real mesh
+
+TEST_F(Workflow, SpotFitsMeshesWithBothMeshersAndComparesRight)
+{
+  const std::string spot = std::string(VARIMP_TEST_MESHES_DIR) + "/spot.obj";
+  if(!exists(spot)) GTEST_SKIP() << "the shared test meshes (spot.obj) are not available; procedural shapes cover the rest";
+  const std::string model = dir + "/spot.vif";
+  ASSERT_EQ(run("fit " + spot + " -o " + model + " --tolerance 5e-3 --threads 2 --quiet").status, 0);
+  for(const std::string mesher : {"surface", "mesh3"}) {
+    const std::string out = dir + "/spot_" + mesher + ".off";
+    const Result r = run("mesh " + model + " -o " + out + " --mesher " + mesher + " --facet-size 0.02");
+    ASSERT_EQ(r.status, 0) << r.err;
+    const std::string json = compare(spot, out);
+    EXPECT_EQ(json_value(json, "euler_other"), 2) << mesher << json;  // genus 0, as spot
+    EXPECT_EQ(json_value(json, "components_other"), 1) << mesher;
+    EXPECT_EQ(json_value(json, "closed_other"), 1) << mesher;
+    EXPECT_LT(json_value(json, "hausdorff_ref_to_other"), 0.012) << mesher << json;
+    EXPECT_LT(json_value(json, "hausdorff_other_to_ref"), 0.012) << mesher << json;
+  }
+}
+
 // ---------------------------------------------------------------------------------------------- render
 
 #ifdef VARIMP_TEST_HAVE_PNG
