@@ -167,7 +167,7 @@ public:
         report_.max_error = reached;
         options_.model_callback()(fi, snapshot);
       }
-      if(m.max_error <= tol_ && m.sign_errors.empty()) { report_.converged = true; report_.stop_reason = "converged"; break; }
+      if(m.max_error <= tol_ && m.sign_errors.empty() && m.barely_signed == 0) { report_.converged = true; report_.stop_reason = "converged"; break; }
       if(options_.callback() && !options_.callback()(fi)) { report_.stop_reason = "callback"; break; }
       if(it >= options_.max_iterations()) { report_.stop_reason = "max_iterations"; break; }
       if(options_.time_budget() > 0 && seconds_since(start_) >= options_.time_budget()) { report_.stop_reason = "time_budget"; break; }
@@ -196,6 +196,8 @@ private:
     std::vector<Candidate> surface;  // sorted by decreasing error
     std::vector<std::pair<Vec3, double>> sign_errors;  // point and its exact signed distance
     std::vector<Validation_grid::Disagreement> zero_set_errors;  // sorted by decreasing error
+    std::vector<Validation_grid::Disagreement> weak_nodes;       // right sign, but barely (sorted)
+    std::size_t barely_signed = 0;  // weak nodes that block convergence (see measure())
     double max_surface_error = 0, max_zero_set_error = 0;
     double max_error = 0, mean_error = 0;  // max_error: the larger of both directions
   };
@@ -280,6 +282,18 @@ private:
     });
   }
 
+  // A zero-set point on the segment [a, b], whose ends f separates, to within tol/10.
+  Vec3 bisect(const Current_function& f, Vec3 a, Vec3 b) const
+  {
+    const bool a_negative = f.value(a) < 0;
+    const double precision = 0.1 * tol_;
+    while(squared_distance(a, b) > precision * precision) {
+      const Vec3 mid{{(a[0] + b[0]) / 2, (a[1] + b[1]) / 2, (a[2] + b[2]) / 2}};
+      ((f.value(mid) < 0) == a_negative ? a : b) = mid;
+    }
+    return {{(a[0] + b[0]) / 2, (a[1] + b[1]) / 2, (a[2] + b[2]) / 2}};
+  }
+
   // Zero-set points far from the mesh: grid-edge crossings, moved onto the zero set by one Newton
   // step, then measured against the mesh. Crossings whose closest mesh point is near a hole's rim do
   // not count (the zero set must close the hole).
@@ -287,20 +301,38 @@ private:
   {
     // Bisection along each crossed edge down to tol/10: a point of the zero set whatever the
     // function does along the edge (linear interpolation or Newton steps can land off it).
+    const double h = grid_->spacing();
     const std::vector<Validation_grid::Crossing> edges = grid_->crossings(at_nodes, 40000);
     std::vector<Vec3> x(edges.size());
-    const double precision = 0.1 * tol_;
     parallel_for_ranges(edges.size(), 64, [&](std::size_t b, std::size_t e) {
-      for(std::size_t i = b; i < e; ++i) {
-        Vec3 lo = edges[i].a, hi = edges[i].b;  // f(lo) and f(hi) differ in sign
-        const bool lo_negative = f.value(lo) < 0;
-        while(squared_distance(lo, hi) > precision * precision) {
-          const Vec3 mid{{(lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2, (lo[2] + hi[2]) / 2}};
-          ((f.value(mid) < 0) == lo_negative ? lo : hi) = mid;
+      for(std::size_t i = b; i < e; ++i) x[i] = bisect(f, edges[i].a, edges[i].b);
+    });
+    // Rays from the meshers' seeds, marched in steps of a quarter grid cell: every zero crossing on
+    // them. The meshers start from the first crossing of such rays, so a bubble or sheet smaller than
+    // a grid cell that a seed ray meets would be meshed: it must be seen here.
+    const std::vector<Vec3> seeds = inner_points(f);
+    const std::size_t rays = 256;
+    std::vector<std::vector<Vec3>> on_ray(seeds.size() * rays);
+    parallel_for_ranges(on_ray.size(), 4, [&](std::size_t b, std::size_t e) {
+      for(std::size_t r = b; r < e; ++r) {
+        const Vec3& s0 = seeds[r / rays];
+        const double phi = M_PI * (3 - std::sqrt(5.0)), z = 1 - 2 * (double(r % rays) + 0.5) / double(rays);
+        const double rho = std::sqrt(1 - z * z);
+        const Vec3 d{{rho * std::cos(phi * double(r % rays)), rho * std::sin(phi * double(r % rays)), z}};
+        const double step = h / 4;
+        Vec3 prev = s0;
+        bool prev_negative = f.value(s0) < 0;
+        for(double t = step; t < 2 * sphere_radius; t += step) {
+          const Vec3 p = add_scaled(s0, t, d);
+          if(dot(p, p) > sphere_radius * sphere_radius) break;
+          const bool negative = f.value(p) < 0;
+          if(negative != prev_negative) on_ray[r].push_back(bisect(f, prev, p));
+          prev = p;
+          prev_negative = negative;
         }
-        x[i] = {{(lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2, (lo[2] + hi[2]) / 2}};
       }
     });
+    for(const auto& hits : on_ray) x.insert(x.end(), hits.begin(), hits.end());
     std::vector<Point_3> q;
     q.reserve(x.size());
     for(const Vec3& p : x) q.push_back(user(p));
@@ -401,6 +433,9 @@ private:
       sum += x.error;
     }
     for(const auto& e : grid_->sign_errors(at_nodes)) m.sign_errors.emplace_back(e.p, e.signed_distance);
+    m.weak_nodes = grid_->weak_nodes(at_nodes, delta_);
+    for(const auto& e : m.weak_nodes)  // f below a quarter of the distance (capped at the offset)
+      if(e.error > 0.25 * (std::min)(std::abs(e.signed_distance), delta_)) ++m.barely_signed;
     const auto t_zero = Clock::now();
     measure_zero_set(f, at_nodes, m);
     report_.seconds_evaluate += seconds_since(t_zero);
@@ -453,6 +488,15 @@ private:
         add_constraint(e.p, e.signed_distance);
         ++added;
         ++from_zero_set;
+      }
+      std::size_t from_weak = 0;
+      for(const auto& e : m.weak_nodes) {  // plateaus of f near 0 away from the surface
+        if(from_weak >= budget / 8 || added >= budget) break;
+        if(!admissible(e.p)) continue;
+        batch.insert(e.p);
+        add_constraint(e.p, e.signed_distance);
+        ++added;
+        ++from_weak;
       }
       for(std::size_t i = 0; i < m.surface.size(); ++i) {
         const Candidate& c = m.surface[i];
@@ -511,11 +555,21 @@ private:
     m.bounding_sphere = {{origin_[0], origin_[1], origin_[2], sphere_radius * diagonal_}};
     m.tolerance = report_.max_error;
     const Cubic_centers_view view{m.cx.data(), m.cy.data(), m.cz.data(), m.weights.data(), m.size()};
-    const Current_function f{view, m.polynomial};
+    for(const Vec3& u : inner_points(Current_function{view, m.polynomial})) {
+      const Point_3 p = user(u);
+      m.inner_points.push_back({{CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())}});
+    }
+  }
+
+  // One point with f < 0 per component of the input (normalized coordinates): the most negative of
+  // points just inside up to 64 of its triangles. These seed the meshers.
+  std::vector<Vec3> inner_points(const Current_function& f) const
+  {
     const auto& tris = oracle_.triangles();
     const auto& signs = oracle_.triangle_signs();
     std::vector<std::vector<std::size_t>> by_component(oracle_.number_of_components());
     for(std::size_t t = 0; t < tris.size(); ++t) by_component[oracle_.component(t)].push_back(t);
+    std::vector<Vec3> out;
     for(const auto& faces : by_component) {
       if(faces.empty()) continue;
       double best = 0;
@@ -535,11 +589,9 @@ private:
           if(v < best) { best = v; best_point = p; }
         }
       }
-      if(best < 0) {
-        const Point_3 p = user(best_point);
-        m.inner_points.push_back({{CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())}});
-      }
+      if(best < 0) out.push_back(best_point);
     }
+    return out;
   }
 
   // The meshers' bounding sphere: the box's circumsphere with a 10% margin (normalized radius).

@@ -68,6 +68,22 @@ public:
     return out;
   }
 
+  /// Trusted nodes where f has the right sign but not clearly: sign(d) f < min(|d|, `depth`) / 2 for
+  /// the exact signed distance d. Such plateaus of f near 0 away from the surface become spurious
+  /// bubbles and tunnels under small changes; pinning them down early keeps the topology right.
+  std::vector<Disagreement> weak_nodes(const std::vector<double>& values, double depth) const
+  {
+    std::vector<Disagreement> out;
+    for(std::size_t i = 0; i < nodes_.size(); ++i) {
+      if(!trusted_[i]) continue;
+      const double d = signed_distance_[i], margin = 0.5 * (std::min)(std::abs(d), depth);
+      const double clear = (d < 0 ? -values[i] : values[i]);
+      if(clear >= 0 && clear < margin) out.push_back({nodes_[i], d, margin - clear});
+    }
+    std::stable_sort(out.begin(), out.end(), [](const Disagreement& a, const Disagreement& b) { return a.error > b.error; });
+    return out;
+  }
+
   /// A grid edge whose end values differ in sign: the zero set crosses it.
   struct Crossing
   {
