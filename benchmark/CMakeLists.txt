@@ -9,3 +9,7 @@ foreach(source ${varimp_benchmarks})
   target_link_libraries(${name} PRIVATE CGAL::Variational_implicit_3 benchmark::benchmark)
   target_compile_definitions(${name} PRIVATE VARIMP_BENCH_MESHES_DIR="${VARIMP_SHARED_MESHES}")
 endforeach()
+
+# Peers built from this tree (run by benchmark/peers/*.py): CGAL's Poisson reconstruction.
+add_executable(poisson_peer peers/poisson_peer.cpp)
+target_link_libraries(poisson_peer PRIVATE CGAL::Variational_implicit_3)
