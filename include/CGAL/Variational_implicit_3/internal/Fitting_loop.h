@@ -137,6 +137,12 @@ public:
                                                   solver_.weights().data(), solver_.size()},
                                solver_.polynomial()};
       Measurement m = measure(f);
+      // The maximum over one fresh sample fluctuates: a lucky one can pass a function that is not
+      // within the tolerance. Convergence must survive a second, independent measurement.
+      if(passes(m)) {
+        Measurement again = measure(f);
+        if(!passes(again)) m = std::move(again);
+      }
       Fitting_iteration fi;
       fi.iteration = it;
       fi.centers = solver_.size();
@@ -167,7 +173,7 @@ public:
         report_.max_error = reached;
         options_.model_callback()(fi, snapshot);
       }
-      if(m.max_error <= tol_ && m.sign_errors.empty() && m.barely_signed == 0) { report_.converged = true; report_.stop_reason = "converged"; break; }
+      if(passes(m)) { report_.converged = true; report_.stop_reason = "converged"; break; }
       if(options_.callback() && !options_.callback()(fi)) { report_.stop_reason = "callback"; break; }
       if(it >= options_.max_iterations()) { report_.stop_reason = "max_iterations"; break; }
       if(options_.time_budget() > 0 && seconds_since(start_) >= options_.time_budget()) { report_.stop_reason = "time_budget"; break; }
@@ -201,6 +207,8 @@ private:
     double max_surface_error = 0, max_zero_set_error = 0;
     double max_error = 0, mean_error = 0;  // max_error: the larger of both directions
   };
+
+  bool passes(const Measurement& m) const { return m.max_error <= tol_ && m.sign_errors.empty() && m.barely_signed == 0; }
 
   static double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
