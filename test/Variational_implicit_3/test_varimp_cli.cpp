@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The varimp tool driven as a user would: the contract's commands, their outputs and exit codes,
 // and one clear line on stderr for each kind of bad input, with no partial output left behind.
-#include "shapes.h"
+#include "tool_test.h"
 
 #include <gtest/gtest.h>
 
@@ -15,69 +15,7 @@
 
 using namespace varimp_test;
 
-namespace {
-
-struct Result
-{
-  int status;
-  std::string out, err;
-};
-
-std::string slurp(const std::string& path)
-{
-  std::ifstream in(path);
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
-
-bool exists(const std::string& path) { return bool(std::ifstream(path)); }
-
-class Cli : public ::testing::Test
-{
-protected:
-  void SetUp() override
-  {
-    dir = ::testing::TempDir() + "/varimp_cli_" + ::testing::UnitTest::GetInstance()->current_test_info()->name();
-    ASSERT_EQ(std::system(("rm -rf '" + dir + "' && mkdir -p '" + dir + "'").c_str()), 0);
-  }
-
-  Result run(const std::string& args) const
-  {
-    const std::string out = dir + "/stdout", err = dir + "/stderr";
-    const std::string cmd = std::string(VARIMP_TOOL_PATH) + " " + args + " >'" + out + "' 2>'" + err + "' </dev/null";
-    const int raw = std::system(cmd.c_str());
-    return Result{WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(out), slurp(err)};
-  }
-
-  std::string file(const std::string& name, const std::string& content) const
-  {
-    const std::string path = dir + "/" + name;
-    std::ofstream(path) << content;
-    return path;
-  }
-
-  std::string off(const std::string& name, const Soup& s) const
-  {
-    std::ostringstream os;
-    os.precision(17);
-    os << "OFF\n" << s.points.size() << " " << s.triangles.size() << " 0\n";
-    for(const auto& p : s.points) os << p.x() << " " << p.y() << " " << p.z() << "\n";
-    for(const auto& t : s.triangles) os << "3 " << t[0] << " " << t[1] << " " << t[2] << "\n";
-    return file(name, os.str());
-  }
-
-  // A failing command: the given status, exactly one line on stderr, nothing on stdout.
-  static void expect_clean_failure(const Result& r, int status, const std::string& mention)
-  {
-    EXPECT_EQ(r.status, status) << r.err;
-    EXPECT_NE(r.err.find(mention), std::string::npos) << r.err;
-    EXPECT_TRUE(r.out.empty()) << r.out;
-    if(status == 1) EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
-  }
-
-  std::string dir;
-};
-
-} // namespace
+typedef Tool_test Cli;
 
 TEST_F(Cli, InterpolateThenEvalReproducesTheValues)
 {

@@ -2,7 +2,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The workflow commands of varimp driven as a user would: compare (the judge of results), mesh with
 // both meshers and a volume mesh, csg, render and fit --montage.
-#include "shapes.h"
+#include "tool_test.h"
 
 #include <gtest/gtest.h>
 
@@ -25,20 +25,6 @@ using namespace varimp_test;
 
 namespace {
 
-struct Result
-{
-  int status;
-  std::string out, err;
-};
-
-std::string slurp(const std::string& path)
-{
-  std::ifstream in(path, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
-
-bool exists(const std::string& path) { return bool(std::ifstream(path)); }
-
 // The number after "key": in a flat JSON object (NaN if missing).
 double json_value(const std::string& json, const std::string& key)
 {
@@ -51,40 +37,9 @@ double json_value(const std::string& json, const std::string& key)
   return std::strtod(rest.c_str(), nullptr);
 }
 
-class Workflow : public ::testing::Test
+class Workflow : public Tool_test
 {
 protected:
-  void SetUp() override
-  {
-    dir = ::testing::TempDir() + "/varimp_workflow_" + ::testing::UnitTest::GetInstance()->current_test_info()->name();
-    ASSERT_EQ(std::system(("rm -rf '" + dir + "' && mkdir -p '" + dir + "'").c_str()), 0);
-  }
-
-  Result run(const std::string& args) const
-  {
-    const std::string out = dir + "/stdout", err = dir + "/stderr";
-    const std::string cmd = std::string(VARIMP_TOOL_PATH) + " " + args + " >'" + out + "' 2>'" + err + "' </dev/null";
-    const int raw = std::system(cmd.c_str());
-    return Result{WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(out), slurp(err)};
-  }
-
-  std::string file(const std::string& name, const std::string& content) const
-  {
-    const std::string path = dir + "/" + name;
-    std::ofstream(path) << content;
-    return path;
-  }
-
-  std::string off(const std::string& name, const Soup& s) const
-  {
-    std::ostringstream os;
-    os.precision(17);
-    os << "OFF\n" << s.points.size() << " " << s.triangles.size() << " 0\n";
-    for(const auto& p : s.points) os << p.x() << " " << p.y() << " " << p.z() << "\n";
-    for(const auto& t : s.triangles) os << "3 " << t[0] << " " << t[1] << " " << t[2] << "\n";
-    return file(name, os.str());
-  }
-
   // compare's JSON, asserting success.
   std::string compare(const std::string& ref, const std::string& other) const
   {
@@ -92,16 +47,6 @@ protected:
     EXPECT_EQ(r.status, 0) << r.err;
     return r.out;
   }
-
-  static void expect_clean_failure(const Result& r, int status, const std::string& mention)
-  {
-    EXPECT_EQ(r.status, status) << r.err;
-    EXPECT_NE(r.err.find(mention), std::string::npos) << r.err;
-    EXPECT_TRUE(r.out.empty()) << r.out;
-    if(status == 1) EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
-  }
-
-  std::string dir;
 };
 
 // ---------------------------------------------------------------------------------------------- compare
