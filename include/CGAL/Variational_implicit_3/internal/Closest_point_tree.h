@@ -9,6 +9,8 @@
 #ifndef CGAL_VARIATIONAL_IMPLICIT_3_INTERNAL_CLOSEST_POINT_TREE_H
 #define CGAL_VARIATIONAL_IMPLICIT_3_INTERNAL_CLOSEST_POINT_TREE_H
 
+#include <CGAL/Variational_implicit_3/internal/median_split.h>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -99,17 +101,7 @@ public:
         nodes_[j.node] = nd;
         continue;
       }
-      double clo[3] = {HUGE_VAL, HUGE_VAL, HUGE_VAL}, chi[3] = {-HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
-      for(std::size_t i = j.begin; i < j.end; ++i)
-        for(int d = 0; d < 3; ++d) { clo[d] = std::min(clo[d], centroid[order[i]][d]); chi[d] = std::max(chi[d], centroid[order[i]][d]); }
-      int axis = 0;
-      for(int d = 1; d < 3; ++d) if(chi[d] - clo[d] > chi[axis] - clo[axis]) axis = d;
-      const std::size_t mid = (j.begin + j.end) / 2;
-      std::nth_element(order.begin() + static_cast<std::ptrdiff_t>(j.begin), order.begin() + static_cast<std::ptrdiff_t>(mid),
-                       order.begin() + static_cast<std::ptrdiff_t>(j.end), [&](std::size_t x, std::size_t y) {
-                         if(centroid[x][axis] != centroid[y][axis]) return centroid[x][axis] < centroid[y][axis];
-                         return x < y;
-                       });
+      const std::size_t mid = median_split(order, j.begin, j.end, centroid);
       nd.count = 0;
       nd.first = static_cast<std::uint32_t>(nodes_.size());
       nodes_[j.node] = nd;

@@ -13,6 +13,8 @@
 #ifndef CGAL_VARIATIONAL_IMPLICIT_3_INTERNAL_FAST_WINDING_NUMBER_H
 #define CGAL_VARIATIONAL_IMPLICIT_3_INTERNAL_FAST_WINDING_NUMBER_H
 
+#include <CGAL/Variational_implicit_3/internal/median_split.h>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -85,17 +87,7 @@ public:
       nd.first = static_cast<std::uint32_t>(j.begin);
       nd.count = static_cast<std::uint32_t>(j.end - j.begin);
       if(j.end - j.begin <= leaf_size) { nd.leaf = 1; continue; }
-      double lo[3] = {HUGE_VAL, HUGE_VAL, HUGE_VAL}, hi[3] = {-HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
-      for(std::size_t i = j.begin; i < j.end; ++i)
-        for(int d = 0; d < 3; ++d) { lo[d] = std::min(lo[d], centroid[order_[i]][d]); hi[d] = std::max(hi[d], centroid[order_[i]][d]); }
-      int axis = 0;
-      for(int d = 1; d < 3; ++d) if(hi[d] - lo[d] > hi[axis] - lo[axis]) axis = d;
-      const std::size_t mid = (j.begin + j.end) / 2;
-      std::nth_element(order_.begin() + static_cast<std::ptrdiff_t>(j.begin), order_.begin() + static_cast<std::ptrdiff_t>(mid),
-                       order_.begin() + static_cast<std::ptrdiff_t>(j.end), [&](std::size_t x, std::size_t y) {
-                         if(centroid[x][axis] != centroid[y][axis]) return centroid[x][axis] < centroid[y][axis];
-                         return x < y;
-                       });
+      const std::size_t mid = median_split(order_, j.begin, j.end, centroid);
       nd.leaf = 0;
       const std::uint32_t left = static_cast<std::uint32_t>(nodes_.size());
       nodes_[j.node].left = left;   // nd may dangle after push_back
