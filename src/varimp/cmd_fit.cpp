@@ -41,7 +41,9 @@ void write_report(const std::string& path, const VI::Fitting_report& r, double m
          << ", \"max_error\": " << json_number(it.max_error)
          << ", \"max_surface_error\": " << json_number(it.max_surface_error)
          << ", \"max_zero_set_error\": " << json_number(it.max_zero_set_error) << ", \"mean_error\": " << json_number(it.mean_error)
-         << ", \"sign_errors\": " << it.sign_errors << ", \"seconds\": " << json_number(it.seconds) << "}";
+         << ", \"sign_errors\": " << it.sign_errors << ", \"solver_iterations\": " << it.solver_iterations
+         << ", \"interpolation_residual\": " << json_number(it.interpolation_residual)
+         << ", \"seconds\": " << json_number(it.seconds) << "}";
     }
     os << "\n  ],\n  \"centers\": " << r.centers << ",\n  \"max_error\": " << json_number(r.max_error)
        << ",\n  \"mean_error\": " << json_number(r.mean_error) << ",\n  \"sign_errors\": " << r.sign_errors
@@ -61,7 +63,7 @@ void write_report(const std::string& path, const VI::Fitting_report& r, double m
 
 int run(const std::vector<std::string>& args)
 {
-  std::map<std::string, int> valued{{"-o", 1},        {"--tolerance", 1}, {"--max-centers", 1}, {"--max-iterations", 1},
+  std::map<std::string, int> valued{{"-o", 1},        {"--tolerance", 1}, {"--max-centers", 1}, {"--max-iterations", 1}, {"--dense-limit", 1},
                                     {"--time-budget", 1}, {"--offset", 1}, {"--seed", 1},       {"--threads", 1},
                                     {"--report", 1},  {"--mesh", 1},      {"--montage", 1}};
   valued.insert(varimp::meshing_flags().begin(), varimp::meshing_flags().end());
@@ -75,9 +77,12 @@ int run(const std::vector<std::string>& args)
 
   VI::Fitting_options o;
   o.tolerance(a.real("--tolerance", 1e-3));
-  const long max_centers = a.integer("--max-centers", 16000), max_iterations = a.integer("--max-iterations", 60);
-  if(max_centers <= 0 || max_iterations <= 0) throw varimp::Usage_error("--max-centers and --max-iterations must be positive");
-  o.max_centers(std::size_t(max_centers)).max_iterations(std::size_t(max_iterations));
+  const long max_centers = a.integer("--max-centers", long(o.max_centers())),
+             max_iterations = a.integer("--max-iterations", long(o.max_iterations())),
+             dense_limit = a.integer("--dense-limit", long(o.dense_limit()));
+  if(max_centers <= 0 || max_iterations <= 0 || dense_limit < 0)
+    throw varimp::Usage_error("--max-centers and --max-iterations must be positive, --dense-limit non-negative");
+  o.max_centers(std::size_t(max_centers)).max_iterations(std::size_t(max_iterations)).dense_limit(std::size_t(dense_limit));
   o.time_budget(a.real("--time-budget", 0)).offset(a.real("--offset", 0.01));
   const long seed = a.integer("--seed", 0), threads = a.integer("--threads", 0);
   if(seed < 0 || threads < 0) throw varimp::Usage_error("--seed and --threads must not be negative");
@@ -154,8 +159,10 @@ const varimp::Register_command reg("fit",
   {"  varimp fit MESH -o MODEL.vif [--tolerance REL] [--max-centers N] [--max-iterations K] [--time-budget SEC]\n"
    "             [--offset REL] [--seed S] [--threads T] [--require-convergence] [--report REPORT.json]\n"
    "             [--mesh OUT_MESH [--facet-distance REL] [--facet-size REL] [--angle DEG]] [--montage PICTURE.png]\n"
-   "             [--quiet]\n"
-   "      fit a variational implicit surface to a mesh (exit 3 with --require-convergence if not converged)",
+   "             [--dense-limit N] [--quiet]\n"
+   "      fit a variational implicit surface to a mesh (exit 3 with --require-convergence if not converged);\n"
+   "      defaults: tolerance 1e-3, max-centers 50000, max-iterations 60, offset 0.01; up to dense-limit\n"
+   "      (16000) centres the solve is dense, beyond it iterative (O(centres) memory)",
    run});
 
 } // namespace

@@ -71,6 +71,30 @@ TEST(Fitting, TorusConvergesAndKeepsItsGenus)
   for(auto v : m.vertices()) ASSERT_LT(truth.distance(m.point(v)), 3e-3 * d);
 }
 
+// Past the dense limit the fit goes on with the iterative solver (warm-started): same convergence,
+// same topology, interpolation residuals far below the tolerance.
+TEST(Fitting, IterativeSolvesPastTheDenseLimit)
+{
+  const Soup t = torus(1.0, 0.35, 64, 32);
+  VI::Fitting_report r;
+  const Function f = fit(t, VI::Fitting_options().tolerance(2e-3).dense_limit(600), r);
+  EXPECT_TRUE(r.converged) << r.stop_reason << " max error " << r.max_error;
+  EXPECT_GT(r.centers, 600u);
+  std::size_t iterative = 0;
+  for(const auto& it : r.iterations) {
+    EXPECT_EQ(it.solver_iterations > 0, it.centers > 600) << "iteration " << it.iteration;
+    if(it.solver_iterations > 0) ++iterative;
+    EXPECT_LT(it.interpolation_residual, 1e-7);
+  }
+  EXPECT_GE(iterative, 1u);
+  Mesh m;
+  VI::mesh_implicit_surface(f, m);
+  EXPECT_TRUE(CGAL::is_closed(m));
+  EXPECT_EQ(euler(m), 0) << "genus 1 expected";
+  const Oracle truth(t);
+  for(auto v : m.vertices()) ASSERT_LT(truth.distance(m.point(v)), 3e-3 * r.diagonal);
+}
+
 TEST(Fitting, SeparateComponentsAreAllFoundAndMeshed)
 {
   const Soup two = merged(sphere(1.0, 24), sphere(0.6, 20, Kernel::Point_3(3.5, 0.5, 0)));

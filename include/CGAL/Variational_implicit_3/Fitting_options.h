@@ -29,6 +29,8 @@ struct Fitting_iteration
   double max_zero_set_error = 0;///< zero set -> input: max distance to the mesh of zero-set points (grid-edge crossings)
   double mean_error = 0;        ///< mean of the same
   std::size_t sign_errors = 0;  ///< volume samples farther than the tolerance from the mesh where f has the wrong sign
+  std::size_t solver_iterations = 0;  ///< conjugate-gradient iterations of this iteration's solve (0: dense solve)
+  double interpolation_residual = 0;  ///< max |value - f| at the constraints after the solve, relative to the diagonal
   double seconds = 0;           ///< wall time since the fit started
 };
 
@@ -75,8 +77,11 @@ public:
 
   /// Target maximum distance between the input surface and the zero set (default 1e-3).
   Fitting_options& tolerance(double t) { tolerance_ = t; return *this; }
-  /// The most centres the fit may use (default 16,000: about 2 GB for the dense solver).
+  /// The most centres the fit may use (default 50,000: under 1 GB, and minutes rather than hours).
   Fitting_options& max_centers(std::size_t n) { max_centers_ = n; return *this; }
+  /// Up to this many centres the fit solves densely (an extended Cholesky factor, 8 n^2 bytes);
+  /// beyond, by preconditioned conjugate gradients in O(n) memory (default 16,000).
+  Fitting_options& dense_limit(std::size_t n) { dense_limit_ = n; return *this; }
   /// The most iterations (default 60).
   Fitting_options& max_iterations(std::size_t n) { max_iterations_ = n; return *this; }
   /// Wall-time budget in seconds; 0 (default) means none.
@@ -100,6 +105,7 @@ public:
 
   double tolerance() const { return tolerance_; }                ///< see the setter
   std::size_t max_centers() const { return max_centers_; }       ///< see the setter
+  std::size_t dense_limit() const { return dense_limit_; }       ///< see the setter
   std::size_t max_iterations() const { return max_iterations_; } ///< see the setter
   double time_budget() const { return time_budget_; }            ///< see the setter
   double offset() const { return offset_; }                      ///< see the setter
@@ -109,7 +115,8 @@ public:
 
 private:
   double tolerance_ = 1e-3;
-  std::size_t max_centers_ = 16000;
+  std::size_t max_centers_ = 50000;
+  std::size_t dense_limit_ = 16000;
   std::size_t max_iterations_ = 60;
   double time_budget_ = 0;
   double offset_ = 0.01;

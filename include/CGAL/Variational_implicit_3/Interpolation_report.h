@@ -17,7 +17,8 @@ struct Interpolation_report
   std::size_t merged_duplicates = 0;  ///< constraints dropped as exact duplicates (same point, same value)
   std::size_t centers = 0;            ///< centres of the result
   double max_residual = 0;            ///< max |value − f(point)| over the constraints, in the user's units
-  std::size_t refinement_steps = 0;   ///< steps of iterative refinement after the factorization
+  std::size_t refinement_steps = 0;   ///< steps of iterative refinement after the dense factorization
+  std::size_t solver_iterations = 0;  ///< conjugate-gradient iterations (above the dense limit, 16,000 points; else 0)
   bool lu_fallback = false;           ///< the Cholesky factorization broke down and an LU was used
 };
 

@@ -261,6 +261,8 @@ public:
   const std::vector<double>& x() const { return x_; }
   const std::vector<double>& y() const { return y_; }
   const std::vector<double>& z() const { return z_; }
+  /// The constraints' values, in the order added.
+  const std::vector<double>& values() const { return h_; }
 
 private:
   typedef std::chrono::steady_clock Clock;

@@ -11,7 +11,7 @@
 #include <CGAL/Variational_implicit_3/Cubic_rbf_model.h>
 #include <CGAL/Variational_implicit_3/Fitting_options.h>
 #include <CGAL/Variational_implicit_3/exceptions.h>
-#include <CGAL/Variational_implicit_3/internal/Dense_cubic_rbf_solver.h>
+#include <CGAL/Variational_implicit_3/internal/Cubic_rbf_solver.h>
 #include <CGAL/Variational_implicit_3/internal/Point_hash_grid.h>
 #include <CGAL/Variational_implicit_3/internal/Surface_sampler.h>
 #include <CGAL/Variational_implicit_3/internal/Validation_grid.h>
@@ -49,12 +49,12 @@ inline void check_fitting_options(const Fitting_options& o)
   if(o.max_centers() < 40) bad("the centre cap must be at least 40");
   if(o.max_iterations() < 1) bad("at least one iteration is needed");
   if(!(o.time_budget() >= 0) || !std::isfinite(o.time_budget())) bad("the time budget must be a non-negative number of seconds");
-  const double need = Dense_cubic_rbf_solver::bytes_for(o.max_centers()) * 1.6;  // factor + copy while growing
+  const double need = Cubic_rbf_solver::bytes_for(o.max_centers(), o.dense_limit());
   const double have = physical_memory_bytes();
   if(have > 0 && need > 0.8 * have) {
     std::ostringstream s;
     s.precision(3);
-    s << "a centre cap of " << o.max_centers() << " needs about " << need / 1e9 << " GB for the dense solver; "
+    s << "a centre cap of " << o.max_centers() << " needs about " << need / 1e9 << " GB for the solver; "
       << "this machine has " << have / 1e9 << " GB (lower --max-centers)";
     throw Resource_error(s.str());
   }
@@ -88,7 +88,8 @@ class Fitting_loop
 
 public:
   Fitting_loop(const Oracle& oracle, const Fitting_options& options, Fitting_report& report)
-    : oracle_(oracle), options_(options), report_(report), start_(Clock::now()), rng_(options.seed())
+    : oracle_(oracle), options_(options), report_(report), start_(Clock::now()), rng_(options.seed()),
+      solver_(options.dense_limit())
   {
     const CGAL::Bbox_3& b = oracle.bbox();
     origin_ = {{(b.xmin() + b.xmax()) / 2, (b.ymin() + b.ymax()) / 2, (b.zmin() + b.zmax()) / 2}};
@@ -130,7 +131,7 @@ public:
         report_.stop_reason = "numerical_breakdown";
         break;
       }
-      report_.lu_fallback = report_.lu_fallback || solver_.statistics().lu_fallback;
+      report_.lu_fallback = report_.lu_fallback || solver_.lu_fallback();
       report_.seconds_solve += seconds_since(t_solve);
 
       const Current_function f{Cubic_centers_view{solver_.x().data(), solver_.y().data(), solver_.z().data(),
@@ -146,6 +147,8 @@ public:
       Fitting_iteration fi;
       fi.iteration = it;
       fi.centers = solver_.size();
+      fi.solver_iterations = solver_.iterations();
+      fi.interpolation_residual = solver_.max_residual();
       fi.max_error = m.max_error;
       fi.max_surface_error = m.max_surface_error;
       fi.max_zero_set_error = m.max_zero_set_error;
@@ -618,7 +621,7 @@ private:
   std::unique_ptr<Point_hash_grid> rim_;
   std::unique_ptr<Validation_grid> grid_;
   Point_hash_grid constraints_grid_{1e-3};
-  Dense_cubic_rbf_solver solver_;
+  Cubic_rbf_solver solver_;
   std::vector<Vec3> pending_points_;
   std::vector<double> pending_values_;
 };

@@ -11,7 +11,7 @@
 #include <CGAL/Variational_implicit_3/Cubic_rbf_model.h>
 #include <CGAL/Variational_implicit_3/Interpolation_report.h>
 #include <CGAL/Variational_implicit_3/exceptions.h>
-#include <CGAL/Variational_implicit_3/internal/Dense_cubic_rbf_solver.h>
+#include <CGAL/Variational_implicit_3/internal/Cubic_rbf_solver.h>
 #include <CGAL/Variational_implicit_3/internal/cubic_kernel_sum.h>
 
 #include <algorithm>
@@ -142,7 +142,7 @@ inline Cubic_rbf_model interpolate_constraints(const std::vector<std::array<doub
     for(int k = 0; k < 3; ++k) q[k] = (q[k] - origin[k]) / diagonal;
   for(std::size_t i : keep) h.push_back(values[i] / diagonal);
 
-  Dense_cubic_rbf_solver solver;
+  Cubic_rbf_solver solver;
   solver.add_constraints(p, h);
   solver.solve();
   m.cx = solver.x();
@@ -158,9 +158,10 @@ inline Cubic_rbf_model interpolate_constraints(const std::vector<std::array<doub
     report->input_points = points.size();
     report->merged_duplicates = points.size() - keep.size();
     report->centers = m.size();
-    report->max_residual = solver.statistics().max_residual * diagonal;
-    report->refinement_steps = solver.statistics().refinement_steps;
-    report->lu_fallback = solver.statistics().lu_fallback;
+    report->max_residual = solver.max_residual() * diagonal;
+    report->refinement_steps = solver.refinement_steps();
+    report->solver_iterations = solver.iterations();
+    report->lu_fallback = solver.lu_fallback();
   }
   return m;
 }
