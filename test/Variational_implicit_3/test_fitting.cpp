@@ -14,6 +14,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <random>
 
 using namespace varimp_test;
 namespace VI = CGAL::Variational_implicit_3;
@@ -240,4 +241,29 @@ TEST(FittingRealMesh, SpotConvergesAndKeepsItsTopology)
   double worst = 0;
   for(auto v : m.vertices()) worst = std::max(worst, CGAL::to_double(truth.distance(m.point(v))) / r.diagonal);
   EXPECT_LT(worst, 1.5 * tol);
+}
+
+// A fit that needs more centres than the dense solver's limit (16,000): spot at 4e-4 of the diagonal
+// took about 20,000 (measured), the last iterations solved iteratively.
+TEST(FittingRealMesh, SpotBeyondTheDenseLimitConverges)
+{
+  const std::string path = std::string(VARIMP_TEST_MESHES_DIR) + "/spot.obj";
+  if(!std::ifstream(path)) GTEST_SKIP() << "shared test meshes not found at " << VARIMP_TEST_MESHES_DIR;
+  if(std::getenv("VARIMP_TEST_QUICK")) GTEST_SKIP() << "a three-minute fit; run without VARIMP_TEST_QUICK";
+  const Soup s = VI::read_triangle_soup<Kernel>(path);
+  VI::Fitting_report r;
+  const double tol = 4e-4;
+  const Function f = fit(s, VI::Fitting_options().tolerance(tol), r);
+  EXPECT_TRUE(r.converged) << r.stop_reason << " " << r.max_error;
+  EXPECT_GT(r.centers, VI::Fitting_options().dense_limit());
+  ASSERT_FALSE(r.iterations.empty());
+  EXPECT_GT(r.iterations.back().solver_iterations, 0u);
+  EXPECT_LT(r.iterations.back().interpolation_residual, 1e-7);
+  // The function itself, not just the report: mesh vertices sit within the tolerance of spot.
+  std::mt19937 rng(1);
+  std::uniform_int_distribution<std::size_t> pick(0, s.points.size() - 1);
+  for(int k = 0; k < 2000; ++k) {
+    const Kernel::Point_3& p = s.points[pick(rng)];
+    ASSERT_LT(std::abs(f(p)), 2 * tol * r.diagonal) << "at vertex " << p;
+  }
 }

@@ -201,7 +201,7 @@ TEST(IterativeSolver, SolverSwitchesPastTheDenseLimit)
   EXPECT_TRUE(s.iterative());
   EXPECT_GT(s.iterations(), 0u);
   EXPECT_EQ(s.size(), p.size());
-  EXPECT_LE(s.max_residual(), 1e-8);
+  EXPECT_LE(s.max_residual(), Iterative_cubic_rbf_solver::Parameters().tolerance);
 
   Dense_cubic_rbf_solver dense;
   dense.add_constraints(p, h);

@@ -62,10 +62,17 @@ namespace internal {
 /// The iterative solver's settings.
 struct Iterative_solver_parameters
   {
-  double tolerance = 1e-8;  ///< max |h_i - f(x_i)| to reach, times max(1, max |h_i|) (normalized units: diagonal 1)
+  /// max |h_i - f(x_i)| to reach, times max(1, max |h_i|) (normalized units: diagonal 1). Fitted
+  /// weights are ~1e5 times the values, so rounding alone leaves residuals of 1e-9..1e-8.
+  double tolerance = 5e-8;
   std::size_t max_iterations = 400;  ///< conjugate-gradient iterations per solve
   std::size_t core_size = 128;       ///< points per subdomain core
-  std::size_t subdomain_size = 256;  ///< points per subdomain, core and overlap
+  /// Points per subdomain, core and overlap. More overlap, fewer iterations (measured on a fitted
+  /// 14k system: 116 iterations at 256, 46 at 384, 33 at 512), but memory grows with its square:
+  /// above `large_problem` points the smaller size keeps 200k centres near 2 GB.
+  std::size_t subdomain_size = 384;
+  std::size_t large_problem_subdomain_size = 256;  ///< the subdomain size above `large_problem`
+  std::size_t large_problem = 100000;
   std::size_t coarse_size = 2000;    ///< points of the coarse subdomain, at least (or all points)
   double coarse_fraction = 0.03;     ///< ... or this fraction of the points, if more,
   std::size_t max_coarse_size = 6000;  ///< ... but at most this many
@@ -110,10 +117,16 @@ public:
   /// Bytes the solver needs for `n` constraints: the subdomain matrices and a few vectors per point.
   static double bytes_for(std::size_t n, const Parameters& p = Parameters())
   {
-    const double m = double(p.subdomain_size), c = double(coarse_count(n, p));
+    const double m = double(subdomain_count(n, p)), c = double(coarse_count(n, p));
     // A median split makes 2^ceil(log2(n / core)) cores; kept subdomains add up to half as many.
     const double blocks = std::exp2(std::ceil(std::log2((std::max)(1.0, double(n) / double(p.core_size)))));
     return 1.5 * blocks * (8.0 * m * m + 8.0 * m) + 8.0 * c * c + 120.0 * double(n);
+  }
+
+  /// The subdomain size for n points.
+  static std::size_t subdomain_count(std::size_t n, const Parameters& p)
+  {
+    return (std::min)(n, n > p.large_problem ? p.large_problem_subdomain_size : p.subdomain_size);
   }
 
   /// The coarse subdomain's size for n points.
@@ -328,7 +341,7 @@ private:
   void add_blocks(std::size_t first)
   {
     const std::size_t N = size();
-    const std::size_t m = (std::min)(param_.subdomain_size, N);
+    const std::size_t m = subdomain_count(N, param_);
     std::vector<std::size_t> order(N);
     for(std::size_t i = 0; i < N; ++i) order[i] = i;
     std::vector<std::pair<std::size_t, std::size_t>> all, cores;
