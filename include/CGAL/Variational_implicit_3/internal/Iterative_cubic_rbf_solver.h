@@ -11,8 +11,9 @@
 // at the end. The products A p are direct sums (cubic_kernel_sum.h): exact, SIMD, one pass over the
 // centres per constraint.
 //
-// Preconditioner: two-level additive Schwarz (domain decomposition in the manner of Beatson, Light &
-// Billings 2000). The points are split into cores of a few hundred by a median-split tree; each core
+// Preconditioner: two-level overlapping Schwarz (domain decomposition in the manner of Beatson, Light
+// & Billings 2000), additive over the subdomains, multiplicative with the coarse level (see
+// precondition()). The points are split into cores of at most 128 by a median-split tree; each core
 // is grown to a subdomain by its nearest points (the overlap), and the subdomain gets the local
 // interpolant of the residual, i.e. the A-orthogonal projection onto the weights supported on it that
 // satisfy its own side conditions. A coarse subdomain of well-spread points carries the smooth,
@@ -32,6 +33,7 @@
 #include <CGAL/Variational_implicit_3/internal/cubic_kernel_sum.h>
 #include <CGAL/Variational_implicit_3/internal/median_split.h>
 #include <CGAL/Variational_implicit_3/internal/parallel.h>
+#include <CGAL/Variational_implicit_3/internal/thread_limit.h>
 
 #include <Eigen/Cholesky>
 #include <Eigen/Dense>
@@ -48,12 +50,6 @@
 #include <utility>
 #include <vector>
 
-#ifdef CGAL_VARIATIONAL_IMPLICIT_3_HAS_OPENBLAS
-extern "C" {
-void openblas_set_num_threads(int);
-int openblas_get_num_threads(void);
-}
-#endif
 
 namespace CGAL {
 namespace Variational_implicit_3 {
@@ -172,17 +168,6 @@ private:
   typedef std::chrono::steady_clock Clock;
   typedef std::array<double, 3> Vec3;
   static double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
-
-  // Many small factorizations run in parallel tasks: each must use one BLAS thread, or the pools
-  // oversubscribe the cores.
-  struct Single_threaded_blas
-  {
-#ifdef CGAL_VARIATIONAL_IMPLICIT_3_HAS_OPENBLAS
-    int previous = openblas_get_num_threads();
-    Single_threaded_blas() { openblas_set_num_threads(1); }
-    ~Single_threaded_blas() { openblas_set_num_threads(previous); }
-#endif
-  };
 
   // One subdomain: its points and the symmetric map from their residuals to their weights (double:
   // the map is the inverse of an ill-conditioned matrix, and single precision was measured to stall

@@ -56,6 +56,25 @@ private:
   int previous_blas_ = 0;
 };
 
+/// While alive, OpenBLAS uses one thread: for code that calls BLAS from inside parallel (TBB) tasks,
+/// where BLAS threads of its own would oversubscribe the cores.
+class Single_threaded_blas
+{
+public:
+#ifdef CGAL_VARIATIONAL_IMPLICIT_3_HAS_OPENBLAS
+  Single_threaded_blas() : previous_(openblas_get_num_threads()) { openblas_set_num_threads(1); }
+  ~Single_threaded_blas() { openblas_set_num_threads(previous_); }
+#else
+  Single_threaded_blas() {}
+#endif
+  Single_threaded_blas(const Single_threaded_blas&) = delete;
+  Single_threaded_blas& operator=(const Single_threaded_blas&) = delete;
+#ifdef CGAL_VARIATIONAL_IMPLICIT_3_HAS_OPENBLAS
+private:
+  int previous_;
+#endif
+};
+
 } // namespace internal
 } // namespace Variational_implicit_3
 } // namespace CGAL
