@@ -491,24 +491,20 @@ private:
         add_constraint(p, d);
         ++added;
       }
-      std::size_t from_zero_set = 0;
-      for(const auto& e : m.zero_set_errors) {  // zero-set points far from the mesh get their exact value
-        if(from_zero_set >= budget / 4 || added >= budget) break;
-        if(!admissible(e.p)) continue;
-        batch.insert(e.p);
-        add_constraint(e.p, e.signed_distance);
-        ++added;
-        ++from_zero_set;
-      }
-      std::size_t from_weak = 0;
-      for(const auto& e : m.weak_nodes) {  // plateaus of f near 0 away from the surface
-        if(from_weak >= budget / 8 || added >= budget) break;
-        if(!admissible(e.p)) continue;
-        batch.insert(e.p);
-        add_constraint(e.p, e.signed_distance);
-        ++added;
-        ++from_weak;
-      }
+      // Points whose exact signed distance is known become constraints with it, up to `cap` a list.
+      auto add_exact = [&](const auto& points, std::size_t cap) {
+        std::size_t taken_here = 0;
+        for(const auto& e : points) {
+          if(taken_here >= cap || added >= budget) break;
+          if(!admissible(e.p)) continue;
+          batch.insert(e.p);
+          add_constraint(e.p, e.signed_distance);
+          ++added;
+          ++taken_here;
+        }
+      };
+      add_exact(m.zero_set_errors, budget / 4);  // zero-set points far from the mesh
+      add_exact(m.weak_nodes, budget / 8);       // plateaus of f near 0 away from the surface
       for(std::size_t i = 0; i < m.surface.size(); ++i) {
         const Candidate& c = m.surface[i];
         if(c.error <= select_fraction * tol_ || added >= budget) break;

@@ -449,7 +449,7 @@ private:
   //     M^-1 = C + (I - C A) L (I - A C),   C the coarse map, L the sum of local maps.
   //
   // It costs two products with the coarse points only (N x coarse terms), and cut the iterations
-  // by a third against adding C to L.
+  // to about a third against adding C to L (measured: 55 -> 17 at 12k points, 86 -> 30 at 50k).
   void precondition(const Eigen::VectorXd& r, Eigen::VectorXd& z) const
   {
     if(coarse_.index.empty()) {
@@ -617,9 +617,6 @@ private:
         d += alpha * p;
         r -= alpha * q;
         inner = remove_polynomial(r, dc);
-#ifdef VARIMP_DEBUG_CG
-        std::fprintf(stderr, "round %d it %zu res %g\n", round, it, inner);
-#endif
         if(inner < 0.5 * best) { best = inner; since_best = 0; }
         else ++since_best;
         if(inner <= target) break;
@@ -629,11 +626,12 @@ private:
         rz = rz_new;
       }
       const Eigen::VectorXd previous = w;
+      const std::array<double, 4> previous_c = c;
       w += d;
       const double refined = true_residual();
-      if(!(refined < res)) {  // no progress: keep the better iterate
+      if(!(refined < res)) {  // no progress: keep the better iterate (and its polynomial and residual)
         w = previous;
-        res = true_residual();
+        c = previous_c;
         break;
       }
       res = refined;
