@@ -3,9 +3,12 @@
 """Fit every mesh of a folder with `varimp fit`, mesh the result, judge it with `varimp compare`,
 and print one Markdown table: centres, stop reason, time split, two-sided Hausdorff distance (as
 percentages of the input's diagonal), Euler characteristic and components of input and output.
+With --poisson and/or --openvdb the peers run on the same mesh in the same run, are judged by the
+same `varimp compare`, and get a second table (time, Hausdorff, Euler, model size).
 
-    fit_meshes.py --varimp build/src/varimp/varimp --meshes DIR [--names spot horse ...]
+    fit_meshes.py --varimp build/src/varimp/varimp --meshes DIR [--names spot.obj horse.ply ...]
                   [--tolerance 1e-3] [--out fit-results] [--threads 2] [--extra "--max-centers 8000"]
+                  [--poisson build/benchmark/poisson_peer] [--openvdb [--resolution 512]]
 """
 import argparse
 import json
@@ -22,6 +25,40 @@ def run(cmd):
     return p, time.monotonic() - start
 
 
+def compare(varimp, ref, other):
+    c, _ = run([varimp, "compare", ref, other])
+    return json.loads(c.stdout) if c.returncode == 0 else {}
+
+
+def judged(cmp):
+    """H in->out / out->in in % of the diagonal and Euler in / out, as table cells."""
+    if not cmp:
+        return "? | ? | ?"
+    return (f"{100 * cmp['hausdorff_ref_to_other']:.3f} | {100 * cmp['hausdorff_other_to_ref']:.3f} "
+            f"| {cmp['euler_ref']} / {cmp['euler_other']}")
+
+
+def peers(a, path, stem, centers):
+    """Run the requested peers on one mesh; returns the cells of the peer table's row."""
+    cells = []
+    if a.poisson:
+        p, wall = run([a.poisson, path, stem + ".poisson.off"])
+        cells.append(f"{wall:.1f} | {judged(compare(a.varimp, path, stem + '.poisson.off'))}" if p.returncode == 0
+                     else "failed | | |")
+    if a.openvdb:
+        here = os.path.dirname(os.path.abspath(__file__))
+        p, _ = run(["/usr/bin/python3", os.path.join(here, "openvdb_peer.py"), path, stem + ".openvdb.off",
+                    "--resolution", a.resolution])
+        if p.returncode == 0:
+            v = json.loads(p.stdout)
+            ratio = v["memory_bytes"] / (32.0 * centers) if centers else float("nan")
+            cells.append(f"{v['seconds']:.1f} | {judged(compare(a.varimp, path, stem + '.openvdb.off'))} "
+                         f"| {v['memory_bytes'] / 1e6:.1f} | {ratio:.0f}x")
+        else:
+            cells.append("failed: " + p.stderr.strip()[:80] + " | | | | |")
+    return " | ".join(cells)
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--varimp", required=True)
@@ -31,10 +68,13 @@ def main():
     ap.add_argument("--threads", default="2")
     ap.add_argument("--out", default="fit-results")
     ap.add_argument("--extra", default="", help="more flags for varimp fit")
+    ap.add_argument("--poisson", help="the poisson_peer program: run CGAL's Poisson reconstruction beside")
+    ap.add_argument("--openvdb", action="store_true", help="run OpenVDB's level set beside (openvdb_peer.py)")
+    ap.add_argument("--resolution", default="512", help="OpenVDB voxel = diagonal / this (default 512)")
     a = ap.parse_args()
     os.makedirs(a.out, exist_ok=True)
     names = a.names or sorted(f for f in os.listdir(a.meshes) if f.rsplit(".", 1)[-1] in ("obj", "off", "ply", "stl"))
-    rows = []
+    rows, peer_rows = [], []
     for name in names:
         path = os.path.join(a.meshes, name)
         stem = os.path.join(a.out, name.rsplit(".", 1)[0])
@@ -46,8 +86,7 @@ def main():
             print(rows[-1], file=sys.stderr)
             continue
         rep = json.load(open(stem + ".json"))
-        c, _ = run([a.varimp, "compare", path, stem + ".off"])
-        cmp = json.loads(c.stdout) if c.returncode == 0 else {}
+        cmp = compare(a.varimp, path, stem + ".off")
         s = rep["seconds"]
         pct = lambda k: f"{100 * cmp[k]:.3f}" if k in cmp else "?"
         rows.append(
@@ -57,12 +96,28 @@ def main():
             f"| {cmp.get('euler_ref', '?')} / {cmp.get('euler_other', '?')} "
             f"| {cmp.get('components_ref', '?')} / {cmp.get('components_other', '?')} | {cmp.get('closed_other', '?')} |")
         print(rows[-1], file=sys.stderr, flush=True)
+        if a.poisson or a.openvdb:
+            peer_rows.append(f"| {name} | {s['total']:.1f} | {judged(cmp)} | {32 * rep['centers'] / 1e6:.2f} "
+                             f"| {peers(a, path, stem, rep['centers'])} |")
+            print(peer_rows[-1], file=sys.stderr, flush=True)
     print(f"tolerance {a.tolerance} of the diagonal, {a.threads} threads, extra flags: '{a.extra}'")
     print("| mesh | faces | centres | stop | fit max error % | oracle / solve / evaluate s | mesh s | total s "
           "| H in→out % | H out→in % | Euler in / out | components in / out | closed out |")
     print("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     for r in rows:
         print(r)
+    if peer_rows:
+        head = "| mesh | ours s | ours H in→out % | out→in % | Euler in / out | ours model MB (centres × 32 B) |"
+        if a.poisson:
+            head += " Poisson s | H in→out % | out→in % | Euler in / out |"
+        if a.openvdb:
+            head += (f" OpenVDB-{a.resolution} s | H in→out % | out→in % | Euler in / out | grid MB "
+                     "| grid / ours |")
+        print()
+        print(head)
+        print("|" + "---|" * (head.count("|") - 1))
+        for r in peer_rows:
+            print(r)
 
 
 if __name__ == "__main__":

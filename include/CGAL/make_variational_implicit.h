@@ -11,7 +11,11 @@
 #include <CGAL/Variational_implicit_3/Mesh_oracle_3.h>
 #include <CGAL/Variational_implicit_3/exceptions.h>
 #include <CGAL/Variational_implicit_3/internal/Fitting_loop.h>
+#include <CGAL/Variational_implicit_3/mesh_implicit_surface.h>
 #include <CGAL/Variational_implicit_function_3.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Surface_mesh.h>
 
 #include <CGAL/Named_function_parameters.h>
 #include <CGAL/boost/graph/named_params_helper.h>
@@ -28,6 +32,33 @@ template <class T>
 struct Is_mesh_oracle : std::false_type {};
 template <class M, class G>
 struct Is_mesh_oracle<Mesh_oracle_3<M, G>> : std::true_type {};
+
+// The fit's mesh check meshes as `mesh_implicit_surface()` does by default, so that a converged fit
+// is judged on the very mesh a user extracts (and `varimp fit --mesh` can reuse it).
+inline void mesh_zero_set_for_check(const Cubic_rbf_model& model, std::vector<std::array<double, 3>>& points,
+                                    std::vector<std::array<std::size_t, 3>>& triangles)
+{
+  typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
+  typedef CGAL::Surface_mesh<K::Point_3> Mesh;
+  const Variational_implicit_function_3<K> f(model);
+  Mesh mesh;
+  mesh_implicit_surface(f, mesh);
+  points.clear();
+  triangles.clear();
+  std::vector<std::size_t> index(mesh.number_of_vertices() + mesh.number_of_removed_vertices());
+  for(Mesh::Vertex_index v : mesh.vertices()) {
+    index[std::size_t(v)] = points.size();
+    const K::Point_3& p = mesh.point(v);
+    points.push_back({{p.x(), p.y(), p.z()}});
+  }
+  for(Mesh::Face_index fc : mesh.faces()) {
+    std::array<std::size_t, 3> t{{0, 0, 0}};
+    int k = 0;
+    for(Mesh::Vertex_index v : vertices_around_face(mesh.halfedge(fc), mesh))
+      if(k < 3) t[std::size_t(k++)] = index[std::size_t(v)];
+    if(k == 3) triangles.push_back(t);
+  }
+}
 
 } // namespace internal
 } // namespace Variational_implicit_3
@@ -48,7 +79,9 @@ struct Is_mesh_oracle<Mesh_oracle_3<M, G>> : std::true_type {};
 /// points (and an offset where |∇f| leaves [0.7, 1.4], and the wrongly signed volume points with
 /// their exact signed distance), kept apart by a minimum spacing, about 40% more constraints per
 /// iteration, and solve again by extending the factorization. Stops when the measured maximum error
-/// is within the tolerance with no sign errors, or at a cap; the report says which. Samples within
+/// is within the tolerance with no sign errors — confirmed, unless `options.mesh_check(false)`, on the
+/// zero set meshed as `mesh_implicit_surface()` meshes it, every vertex measured — or at a cap; the
+/// report says which. Samples within
 /// 1% of the diagonal of a hole's rim, and volume samples whose winding number is ambiguous, do not
 /// count: an open surface cannot be followed across its holes.
 ///
@@ -66,7 +99,8 @@ make_variational_implicit(const Variational_implicit_3::Mesh_oracle_3<TriangleMe
 {
   Variational_implicit_3::Fitting_report local;
   Variational_implicit_3::Fitting_report& r = report ? *report : local;
-  return Variational_implicit_function_3<Gt>(Variational_implicit_3::internal::fit_cubic_rbf(oracle, options, r));
+  return Variational_implicit_function_3<Gt>(
+      Variational_implicit_3::internal::fit_cubic_rbf(oracle, options, r, &Variational_implicit_3::internal::mesh_zero_set_for_check));
 }
 
 /// \ingroup PkgVariationalImplicit3Ref

@@ -43,19 +43,22 @@ void write_report(const std::string& path, const VI::Fitting_report& r, double m
          << ", \"max_zero_set_error\": " << json_number(it.max_zero_set_error) << ", \"mean_error\": " << json_number(it.mean_error)
          << ", \"sign_errors\": " << it.sign_errors << ", \"solver_iterations\": " << it.solver_iterations
          << ", \"interpolation_residual\": " << json_number(it.interpolation_residual)
+         << ", \"mesh_checked\": " << (it.mesh_checked ? "true" : "false")
          << ", \"seconds\": " << json_number(it.seconds) << "}";
     }
     os << "\n  ],\n  \"centers\": " << r.centers << ",\n  \"max_error\": " << json_number(r.max_error)
        << ",\n  \"mean_error\": " << json_number(r.mean_error) << ",\n  \"sign_errors\": " << r.sign_errors
        << ",\n  \"converged\": " << (r.converged ? "true" : "false")
        << ",\n  \"stop_reason\": " << json_string(r.stop_reason)
+       << ",\n  \"mesh_checks\": " << r.mesh_checks
        << ",\n  \"dropped_offsets\": " << r.dropped_offsets << ",\n  \"worst\": [";
     for(std::size_t i = 0; i < r.worst.size(); ++i)
       os << (i ? ", " : "") << "{\"x\": " << json_number(r.worst[i].point[0]) << ", \"y\": " << json_number(r.worst[i].point[1])
          << ", \"z\": " << json_number(r.worst[i].point[2]) << ", \"error\": " << json_number(r.worst[i].error) << "}";
     os << "]"
        << ",\n  \"seconds\": {\"oracle\": " << json_number(r.seconds_oracle) << ", \"solve\": " << json_number(r.seconds_solve)
-       << ", \"evaluate\": " << json_number(r.seconds_evaluate) << ", \"mesh\": " << json_number(mesh_seconds)
+       << ", \"evaluate\": " << json_number(r.seconds_evaluate) << ", \"mesh_check\": " << json_number(r.seconds_mesh_check)
+       << ", \"mesh\": " << json_number(mesh_seconds)
        << ", \"total\": " << json_number(total_seconds) << "}\n}\n";
     if(!os) throw VI::IO_error("cannot write report '" + path + "'");
   });
@@ -67,7 +70,7 @@ int run(const std::vector<std::string>& args)
                                     {"--time-budget", 1}, {"--offset", 1}, {"--seed", 1},       {"--threads", 1},
                                     {"--report", 1},  {"--mesh", 1},      {"--montage", 1}};
   valued.insert(varimp::meshing_flags().begin(), varimp::meshing_flags().end());
-  const varimp::Arguments a(args, valued, {"--require-convergence", "--quiet"});
+  const varimp::Arguments a(args, valued, {"--require-convergence", "--quiet", "--no-mesh-check"});
   a.expect_positional(1, "one MESH file");
   if(!a.has("-o")) throw varimp::Usage_error("the output model needs -o MODEL.vif");
   const std::string montage = a.text("--montage");
@@ -86,7 +89,7 @@ int run(const std::vector<std::string>& args)
   o.time_budget(a.real("--time-budget", 0)).offset(a.real("--offset", 0.01));
   const long seed = a.integer("--seed", 0), threads = a.integer("--threads", 0);
   if(seed < 0 || threads < 0) throw varimp::Usage_error("--seed and --threads must not be negative");
-  o.seed(static_cast<unsigned long>(seed)).threads(int(threads));
+  o.seed(static_cast<unsigned long>(seed)).threads(int(threads)).mesh_check(!a.has("--no-mesh-check"));
   VI::internal::check_fitting_options(o);  // refuse bad options before reading a large mesh
 
   const bool quiet = a.has("--quiet"), bar = !quiet && ::isatty(2);
@@ -119,7 +122,14 @@ int run(const std::vector<std::string>& args)
   if(a.has("--mesh")) {
     const auto t_mesh = std::chrono::steady_clock::now();
     varimp::Mesh mesh;
-    VI::mesh_implicit_surface(f, mesh, varimp::meshing_options(a, report.diagonal));
+    const bool default_criteria = !a.has("--facet-distance") && !a.has("--facet-size") && !a.has("--angle");
+    if(default_criteria && !report.surface_points.empty()) {  // the mesh check's mesh: no second meshing
+      std::vector<varimp::Mesh::Vertex_index> v;
+      for(const auto& p : report.surface_points) v.push_back(mesh.add_vertex(K::Point_3(p[0], p[1], p[2])));
+      for(const auto& t : report.surface_triangles) mesh.add_face(v[t[0]], v[t[1]], v[t[2]]);
+    } else {
+      VI::mesh_implicit_surface(f, mesh, varimp::meshing_options(a, report.diagonal));
+    }
     varimp::write_mesh(a.text("--mesh"), mesh);
     mesh_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_mesh).count();
   }
@@ -159,10 +169,11 @@ const varimp::Register_command reg("fit",
   {"  varimp fit MESH -o MODEL.vif [--tolerance REL] [--max-centers N] [--max-iterations K] [--time-budget SEC]\n"
    "             [--offset REL] [--seed S] [--threads T] [--require-convergence] [--report REPORT.json]\n"
    "             [--mesh OUT_MESH [--facet-distance REL] [--facet-size REL] [--angle DEG]] [--montage PICTURE.png]\n"
-   "             [--dense-limit N] [--quiet]\n"
+   "             [--dense-limit N] [--no-mesh-check] [--quiet]\n"
    "      fit a variational implicit surface to a mesh (exit 3 with --require-convergence if not converged);\n"
    "      defaults: tolerance 1e-3, max-centers 50000, max-iterations 60, offset 0.01; up to dense-limit\n"
-   "      (16000) centres the solve is dense, beyond it iterative (O(centres) memory)",
+   "      (16000) centres the solve is dense, beyond it iterative (O(centres) memory); convergence is\n"
+   "      confirmed on the meshed zero set, every vertex measured (--no-mesh-check: on samples only)",
    run});
 
 } // namespace

@@ -167,6 +167,40 @@ TEST(Fitting, SameSeedSameBitsAndThreadCountsAgree)
   for(const auto& p : t.points) EXPECT_NEAR(a(p), c(p), 1e-9 * r1.diagonal);
 }
 
+// Convergence is confirmed on the mesh users get: the passing check's mesh comes back in the report,
+// every vertex within the tolerance of the input; the fit stays reproducible with the check (the
+// mesher's output depends on f alone), and the check can be switched off.
+TEST(Fitting, MeshCheckConfirmsConvergenceOnTheMesh)
+{
+  const Soup t = torus(1.0, 0.35, 48, 24);
+  const auto o = VI::Fitting_options().tolerance(3e-3).seed(3).threads(1);
+  VI::Fitting_report r, again, off;
+  const Function f = fit(t, o, r);
+  ASSERT_TRUE(r.converged) << r.stop_reason;
+  EXPECT_GE(r.mesh_checks, 1u);
+  EXPECT_TRUE(r.iterations.back().mesh_checked);
+  ASSERT_FALSE(r.surface_points.empty());
+  EXPECT_GE(r.surface_triangles.size(), r.surface_points.size());
+  const Oracle truth(t);
+  double worst = 0;
+  for(const auto& p : r.surface_points)
+    worst = (std::max)(worst, CGAL::to_double(truth.distance(Kernel::Point_3(p[0], p[1], p[2]))) / r.diagonal);
+  EXPECT_LE(worst, 3e-3);
+  EXPECT_GE(r.max_error, worst);  // the reported error includes the mesh's
+  for(const auto& tri : r.surface_triangles)
+    for(std::size_t k : tri) ASSERT_LT(k, r.surface_points.size());
+
+  const Function g = fit(t, o, again);  // same process, another heap: same bits
+  ASSERT_EQ(f.number_of_centers(), g.number_of_centers());
+  EXPECT_EQ(std::memcmp(f.model().weights.data(), g.model().weights.data(), f.number_of_centers() * sizeof(double)), 0);
+  EXPECT_EQ(r.surface_points, again.surface_points);
+
+  fit(t, VI::Fitting_options(o).mesh_check(false), off);
+  EXPECT_TRUE(off.converged);
+  EXPECT_EQ(off.mesh_checks, 0u);
+  EXPECT_TRUE(off.surface_points.empty());
+}
+
 TEST(Fitting, CapsStopHonestly)
 {
   const Soup t = torus(1.0, 0.2, 64, 24);

@@ -17,6 +17,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <memory>
+#include <sstream>
+#include <vector>
 
 using namespace varimp_test;
 namespace VI = CGAL::Variational_implicit_3;
@@ -203,6 +206,40 @@ TEST(Csg, MorphEqualsItsEndsAndMeshesBetween)
   const double v = PMP::volume(m);
   EXPECT_GT(v, (std::min)(ball_volume(1), 8 * 0.512) * 0.9);
   EXPECT_LT(v, (std::max)(ball_volume(1), 8 * 0.512) * 1.1);
+}
+
+// --------------------------------------------------------------------------------------- Surface_mesher
+
+// The mesh is a function of f and the criteria, not of the heap: Surface_mesher orders vertices and
+// cells by their handles, which (without time stamps) compare by address.
+TEST(SurfaceMesher, SameFunctionSameMeshWhateverTheHeapHeld)
+{
+  struct Bumpy  // a ball with bumps: the refinement meets many ties and non-manifold vertices
+  {
+    double operator()(const Point& p) const
+    {
+      const double r = std::sqrt(p.x() * p.x() + p.y() * p.y() + p.z() * p.z());
+      return r - 1 - 0.15 * std::sin(7 * p.x()) * std::sin(6 * p.y()) * std::sin(5 * p.z());
+    }
+  };
+  const auto f = VI::make_bounded_implicit(Bumpy{}, Sphere(Point(0, 0, 0), 2.5 * 2.5), {Point(0, 0, 0)});
+  // Measured with address-ordered handles: 420,220 vs 430,930 bytes of OFF for these criteria.
+  const VI::Surface_meshing_options o = VI::Surface_meshing_options().facet_size(0.1).facet_distance(3e-3);
+  auto mesh_text = [&] {
+    Mesh m;
+    VI::mesh_implicit_surface(f, m, o);
+    std::ostringstream os;
+    os.precision(17);
+    os << m;
+    return os.str();
+  };
+  const std::string first = mesh_text();
+  std::vector<std::unique_ptr<std::vector<char>>> held;  // leave the heap full of holes
+  for(std::size_t i = 0; i < 20000; ++i) held.emplace_back(new std::vector<char>(16 + (i * 7919) % 2000));
+  for(std::size_t i = 0; i < held.size(); i += 2) held[i].reset();
+  const std::string second = mesh_text();
+  EXPECT_GT(first.size(), 10000u);
+  EXPECT_TRUE(first == second) << "two meshes of one function differ (" << first.size() << " vs " << second.size() << " bytes)";
 }
 
 // --------------------------------------------------------------------------------------- Mesh_3

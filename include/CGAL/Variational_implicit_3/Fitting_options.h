@@ -26,11 +26,12 @@ struct Fitting_iteration
   std::size_t centers = 0;      ///< centres of the function measured
   double max_error = 0;         ///< the larger of the two below: a two-sided (Hausdorff) estimate, relative to the diagonal
   double max_surface_error = 0; ///< input -> zero set: max over fresh surface samples of |f|/|∇f| (first-order distance)
-  double max_zero_set_error = 0;///< zero set -> input: max distance to the mesh of zero-set points (grid-edge crossings)
+  double max_zero_set_error = 0;///< zero set -> input: max distance to the mesh of zero-set points (grid-edge crossings, seed rays, and the vertices of the mesh check when it ran)
   double mean_error = 0;        ///< mean of the same
   std::size_t sign_errors = 0;  ///< volume samples farther than the tolerance from the mesh where f has the wrong sign
   std::size_t solver_iterations = 0;  ///< conjugate-gradient iterations of this iteration's solve (0: dense solve)
   double interpolation_residual = 0;  ///< max |value - f| at the constraints after the solve, relative to the diagonal
+  bool mesh_checked = false;    ///< the zero set was meshed and every vertex measured (see `Fitting_options::mesh_check()`)
   double seconds = 0;           ///< wall time since the fit started
 };
 
@@ -55,13 +56,20 @@ struct Fitting_report
   double mean_error = 0;                     ///< the result's mean error, relative to the diagonal
   std::size_t sign_errors = 0;               ///< the result's sign errors
   bool converged = false;                    ///< max_error <= tolerance with no sign errors
-  std::string stop_reason;                   ///< "converged", "max_centers", "max_iterations", "time_budget", "callback", "no_admissible_constraints"
+  std::string stop_reason;                   ///< "converged", "max_centers", "max_iterations", "time_budget", "callback", "no_admissible_constraints", "mesh_check_limit"
   std::vector<Fitting_error_location> worst;  ///< the result's largest errors (up to 10, apart), worst first
   std::size_t dropped_offsets = 0;           ///< off-surface constraints dropped (could not be placed even after shrinking)
   bool lu_fallback = false;                  ///< the solver fell back from Cholesky to LU
   double seconds_oracle = 0;                 ///< building the oracle and querying it
   double seconds_solve = 0;                  ///< factorizations and solves
   double seconds_evaluate = 0;               ///< evaluating the function on candidates
+  double seconds_mesh_check = 0;             ///< meshing the zero set for the mesh checks (their oracle queries are in seconds_oracle)
+  std::size_t mesh_checks = 0;               ///< how often the zero set was meshed and checked
+  /// The result's zero set as the passing mesh check extracted it (Surface_mesher at a quarter of
+  /// the error measured before the check), user coordinates; empty unless the fit converged with the
+  /// check. `varimp fit --mesh` writes it instead of meshing again.
+  std::vector<std::array<double, 3>> surface_points;
+  std::vector<std::array<std::size_t, 3>> surface_triangles; ///< the triangles of `surface_points`, oriented outward
   double seconds_total = 0;                  ///< everything
 };
 
@@ -95,6 +103,13 @@ public:
   Fitting_options& threads(int n) { threads_ = n; return *this; }
   /// The per-iteration callback.
   Fitting_options& callback(Callback c) { callback_ = std::move(c); return *this; }
+  /// Check convergence on the mesh users get (default true): when the samples say the fit is within
+  /// the tolerance, mesh the zero set as `mesh_implicit_surface()` does by default and measure every
+  /// vertex against the input; vertices farther than the tolerance become constraints and the fit
+  /// goes on. It finds what samples and the validation grid miss — thin tunnels under the surface,
+  /// tips that run on past the input's — at the cost of one meshing per check (at most 8 checks; a
+  /// fit still failing then stops with "mesh_check_limit").
+  Fitting_options& mesh_check(bool b) { mesh_check_ = b; return *this; }
 
   /// Receives each iteration's figures and its function as a complete model (bounding sphere, inner
   /// points, tolerance = that iteration's maximum error), e.g. to draw the fit's progress.
@@ -113,6 +128,7 @@ public:
   unsigned long seed() const { return seed_; }                   ///< see the setter
   int threads() const { return threads_; }                       ///< see the setter
   const Callback& callback() const { return callback_; }         ///< see the setter
+  bool mesh_check() const { return mesh_check_; }                ///< see the setter
 
 private:
   double tolerance_ = 1e-3;
@@ -123,6 +139,7 @@ private:
   double offset_ = 0.01;
   unsigned long seed_ = 0;
   int threads_ = 0;
+  bool mesh_check_ = true;
   Callback callback_;
   Model_callback model_callback_;
 };

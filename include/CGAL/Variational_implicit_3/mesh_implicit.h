@@ -1,24 +1,14 @@
 // Copyright (c) 2026 The Variational_implicit_3 developers.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// From an implicit function to a triangle mesh with CGAL's Surface_mesher or Mesh_3, and to a
-// tetrahedral volume mesh with Mesh_3, seeded in every part of the inside so that several components
-// (and components inside others) all come out.
+// From an implicit function to a triangle mesh with CGAL's Surface_mesher (mesh_implicit_surface.h)
+// or Mesh_3, and to a tetrahedral volume mesh with Mesh_3, seeded in every part of the inside so that
+// several components (and components inside others) all come out.
 
 #ifndef CGAL_VARIATIONAL_IMPLICIT_3_MESH_IMPLICIT_H
 #define CGAL_VARIATIONAL_IMPLICIT_3_MESH_IMPLICIT_H
 
-#include <CGAL/Variational_implicit_3/exceptions.h>
-#include <CGAL/Variational_implicit_function_3.h>
-
-#include <CGAL/Complex_2_in_triangulation_3.h>
-#include <CGAL/IO/facets_in_complex_2_to_triangle_mesh.h>
-#include <CGAL/Implicit_surface_3.h>
-#include <CGAL/Polygon_mesh_processing/orientation.h>
-#include <CGAL/Surface_mesh_default_criteria_3.h>
-#include <CGAL/Surface_mesh_default_triangulation_3.h>
-#include <CGAL/boost/graph/helpers.h>
-#include <CGAL/make_surface_mesh.h>
+#include <CGAL/Variational_implicit_3/mesh_implicit_surface.h>
 
 #include <CGAL/Labeled_mesh_domain_3.h>
 #include <CGAL/Mesh_complex_3_in_triangulation_3.h>
@@ -32,194 +22,12 @@
 #include <algorithm>
 #include <array>
 #include <functional>
-#include <utility>
-
-#include <cmath>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
 namespace Variational_implicit_3 {
-
-/// \ingroup PkgVariationalImplicit3Ref
-/// Criteria of the meshers, in the function's units, with fluent setters. Facet criteria serve both
-/// Surface_mesher and Mesh_3; cell criteria serve Mesh_3's volume meshes. A size or distance of 0 (the
-/// default) is derived: the facet size from the bounding sphere (1/50 of its diameter), the facet
-/// distance from the fit's tolerance (a quarter of it, so that the mesh honours the tolerance), or
-/// 1/4000 of the diameter for a function that does not come from a fit; the cell size equals the
-/// facet size.
-class Surface_meshing_options
-{
-public:
-  /// Upper bound on the circumradius of tetrahedra (Mesh_3 volume meshes; 0: the facet size).
-  Surface_meshing_options& cell_size(double s) { cell_size_ = s; return *this; }
-  /// Upper bound on the radius-edge ratio of tetrahedra (default 3; at least 2 guarantees termination).
-  Surface_meshing_options& cell_radius_edge_ratio(double r) { ratio_ = r; return *this; }
-  /// Run Mesh_3's sliver perturbation and exudation after refinement (default false: faster, and the
-  /// output stays a deterministic function of the criteria).
-  Surface_meshing_options& optimize_cells(bool b) { optimize_ = b; return *this; }
-  double cell_size() const { return cell_size_; }                    ///< see the setter
-  double cell_radius_edge_ratio() const { return ratio_; }           ///< see the setter
-  bool optimize_cells() const { return optimize_; }                  ///< see the setter
-
-  /// Lower bound on facet angles, in degrees (default 30; at most 30 guarantees termination).
-  Surface_meshing_options& angle(double degrees) { angle_ = degrees; return *this; }
-  /// Upper bound on the radius of facets' surface Delaunay balls.
-  Surface_meshing_options& facet_size(double s) { size_ = s; return *this; }
-  /// Upper bound on the distance between a facet's circumcentre and the surface.
-  Surface_meshing_options& facet_distance(double d) { distance_ = d; return *this; }
-  /// Refuse criteria whose estimated facet count exceeds this (default 20 million).
-  Surface_meshing_options& max_facets(double n) { max_facets_ = n; return *this; }
-
-  double angle() const { return angle_; }            ///< see the setter
-  double facet_size() const { return size_; }        ///< see the setter
-  double facet_distance() const { return distance_; }///< see the setter
-  double max_facets() const { return max_facets_; }  ///< see the setter
-
-private:
-  double angle_ = 30, size_ = 0, distance_ = 0, max_facets_ = 2e7;
-  double cell_size_ = 0, ratio_ = 3;
-  bool optimize_ = false;
-};
-
-namespace internal {
-
-// A point on the zero set along the ray from `inner` (f < 0) towards `direction`, found by marching
-// then bisecting; false if the ray leaves the sphere without a sign change.
-template <class Function, class Point_3, class Vector_3>
-bool zero_on_ray(const Function& f, const Point_3& inner, const Vector_3& direction, double length, double precision,
-                 Point_3& result)
-{
-  const int steps = 256;
-  double lo = 0, hi = 0;
-  bool found = false;
-  for(int i = 1; i <= steps; ++i) {
-    const double t = length * i / steps;
-    if(f(inner + t * direction) >= 0) { hi = t; lo = length * (i - 1) / steps; found = true; break; }
-  }
-  if(!found) return false;
-  while(hi - lo > precision) {
-    const double mid = (lo + hi) / 2;
-    (f(inner + mid * direction) < 0 ? lo : hi) = mid;
-  }
-  result = inner + ((lo + hi) / 2) * direction;
-  return true;
-}
-
-// The facet size and distance the criteria resolve to; refuses criteria that would not terminate in
-// reasonable time.
-inline std::pair<double, double> checked_facet_criteria(double radius, const Surface_meshing_options& options)
-{
-  if(!(radius > 0) || !std::isfinite(radius)) throw Invalid_input_error("the bounding sphere's radius must be positive");
-  const double size = options.facet_size() > 0 ? options.facet_size() : 0.04 * radius;
-  const double distance = options.facet_distance() > 0 ? options.facet_distance() : radius / 2000;
-  if(!(options.angle() > 0 && options.angle() <= 30.0 + 1e-9))
-    throw Invalid_input_error("the facet angle bound must lie in (0, 30] degrees (larger bounds may not terminate)");
-  if(!(size > 0) || !(distance > 0) || !std::isfinite(size) || !std::isfinite(distance))
-    throw Invalid_input_error("facet size and distance must be positive");
-  // A sphere of this radius would take about 4 pi r^2 / (0.4 s^2) facets at facet size s (and facet
-  // distance d allows s ~ sqrt(8 r d)); refuse what would not finish.
-  const double s_eff = (std::min)(size, std::sqrt(8.0 * radius * distance));
-  const double estimate = 4 * M_PI * radius * radius / (0.4 * s_eff * s_eff);
-  if(estimate > options.max_facets())
-    throw Invalid_input_error("these facet criteria would make about " + std::to_string(long(estimate)) +
-                              " facets; use a larger facet size or distance");
-  return std::make_pair(size, distance);
-}
-
-// Rays from every inner point (f < 0) give surface points in each part of the inside: for each hit,
-// the bracketing pair (inside, outside) along the ray.
-template <class Function, class Point_3, class Vector_3>
-std::vector<std::pair<Point_3, Point_3>> seed_brackets(const Function& f, const std::vector<Point_3>& seeds,
-                                                       double length, double precision)
-{
-  std::vector<std::pair<Point_3, Point_3>> result;
-  const double phi = M_PI * (3 - std::sqrt(5.0));
-  for(const Point_3& s : seeds) {
-    for(int i = 0; i < 24; ++i) {  // deterministic, evenly spread directions
-      const double z = 1 - 2 * (i + 0.5) / 24, r = std::sqrt(1 - z * z);
-      const Vector_3 dir(r * std::cos(phi * i), r * std::sin(phi * i), z);
-      const int steps = 256;
-      double lo = 0, hi = 0;
-      bool found = false;
-      for(int k = 1; k <= steps; ++k) {
-        const double t = length * k / steps;
-        if(f(s + t * dir) >= 0) { hi = t; lo = length * (k - 1) / steps; found = true; break; }
-      }
-      if(!found) continue;
-      while(hi - lo > precision) {
-        const double mid = (lo + hi) / 2;
-        (f(s + mid * dir) < 0 ? lo : hi) = mid;
-      }
-      result.emplace_back(s + lo * dir, s + hi * dir);
-    }
-  }
-  return result;
-}
-
-} // namespace internal
-
-/// \ingroup PkgVariationalImplicit3Ref
-/// Meshes the zero set of `f` inside the sphere (`centre`, `radius`) with CGAL's Surface_mesher
-/// (`Implicit_surface_3` + `make_surface_mesh`, manifold output) into `out`, oriented outward
-/// (f < 0 inside). Rays from every point of `inner_points` (f < 0 there) seed the mesher, so that each
-/// part of the surface is found; the result is deterministic.
-///
-/// \tparam Function callable with `Point_3` of `Surface_mesh_default_triangulation_3`'s traits
-///         (Epick), returning a number; negative inside
-/// \tparam TriangleMesh a model of `MutableFaceGraph` (e.g. `Surface_mesh`)
-/// \throws Invalid_input_error if no inner point has f < 0, the radius is not positive, or the
-///         criteria would make more than `options.max_facets()` facets (they would not terminate
-///         in reasonable time)
-template <class Function, class TriangleMesh>
-void mesh_implicit_surface(const Function& f, const std::array<double, 3>& centre, double radius,
-                           const std::vector<std::array<double, 3>>& inner_points, TriangleMesh& out,
-                           const Surface_meshing_options& options = Surface_meshing_options())
-{
-  typedef CGAL::Surface_mesh_default_triangulation_3 Tr;
-  typedef CGAL::Complex_2_in_triangulation_3<Tr> C2t3;
-  typedef Tr::Geom_traits GT;
-  typedef GT::Point_3 Point_3;
-  typedef GT::Vector_3 Vector_3;
-  typedef CGAL::Implicit_surface_3<GT, Function> Surface;
-
-  const std::pair<double, double> criteria_sd = internal::checked_facet_criteria(radius, options);
-  const double size = criteria_sd.first, distance = criteria_sd.second;
-
-  std::vector<Point_3> seeds;
-  for(const auto& p : inner_points) {
-    const Point_3 q(p[0], p[1], p[2]);
-    if(f(q) < 0) seeds.push_back(q);
-  }
-  if(seeds.empty()) throw Invalid_input_error("no inner point with f < 0: the zero set encloses nothing to mesh");
-
-  // Implicit_surface_3 wants f < 0 at its sphere's centre: centre it on the first seed, large enough
-  // to hold the given sphere.
-  const Point_3 c0(centre[0], centre[1], centre[2]);
-  const double big = radius + std::sqrt(CGAL::squared_distance(seeds.front(), c0));
-  const Surface surface(f, GT::Sphere_3(seeds.front(), big * big), 0.1 * distance / big);
-
-  Tr tr;
-  C2t3 c2t3(tr);
-  const double phi = M_PI * (3 - std::sqrt(5.0));
-  for(const Point_3& s : seeds) {
-    std::vector<Point_3> on_surface;
-    for(int i = 0; i < 24; ++i) {  // deterministic, evenly spread directions
-      const double z = 1 - 2 * (i + 0.5) / 24, r = std::sqrt(1 - z * z);
-      const Vector_3 dir(r * std::cos(phi * i), r * std::sin(phi * i), z);
-      Point_3 hit;
-      if(internal::zero_on_ray(f, s, dir, 2 * big, 0.01 * distance, hit)) on_surface.push_back(hit);
-    }
-    tr.insert(on_surface.begin(), on_surface.end());
-  }
-  CGAL::Surface_mesh_default_criteria_3<Tr> criteria(options.angle(), size, distance);
-  CGAL::make_surface_mesh(c2t3, surface, criteria, CGAL::Manifold_tag(), 0);
-  if(c2t3.number_of_facets() == 0) throw Invalid_input_error("the mesher found no surface (empty zero set?)");
-
-  clear(out);
-  CGAL::facets_in_complex_2_to_triangle_mesh(c2t3, out);
-  if(CGAL::is_closed(out)) CGAL::Polygon_mesh_processing::orient_to_bound_a_volume(out);
-}
 
 /// \ingroup PkgVariationalImplicit3Ref
 /// The CGAL mesher that turns a zero set into a surface mesh.
@@ -374,55 +182,6 @@ void mesh_implicit_surface_with_mesh_3(const Function& f, const std::array<doubl
 {
   if(options.cell_size() <= 0) options.cell_size(radius);  // no volume criterion beyond the shape's
   boundary_of_mesh_3(make_implicit_mesh_3(f, centre, radius, inner_points, options), out);
-}
-
-namespace internal {
-// The defaults of a function: a fitted one's facet distance comes from its tolerance.
-template <class F>
-Surface_meshing_options fitted_options(const F&, const Surface_meshing_options& options)
-{
-  return options;
-}
-template <class Gt>
-Surface_meshing_options fitted_options(const Variational_implicit_function_3<Gt>& f, Surface_meshing_options options)
-{
-  const auto& m = f.model();
-  if(options.facet_distance() <= 0 && m.tolerance > 0) options.facet_distance(0.25 * m.tolerance * m.scale);
-  return options;
-}
-template <class F>
-std::array<double, 3> sphere_centre(const F& f)
-{
-  const auto c = f.bounding_sphere().center();
-  return {{CGAL::to_double(c.x()), CGAL::to_double(c.y()), CGAL::to_double(c.z())}};
-}
-template <class F>
-double sphere_radius(const F& f)
-{
-  return std::sqrt(CGAL::to_double(f.bounding_sphere().squared_radius()));
-}
-template <class F>
-std::vector<std::array<double, 3>> inner_point_array(const F& f)
-{
-  std::vector<std::array<double, 3>> result;
-  for(const auto& p : f.inner_points())
-    result.push_back({{CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())}});
-  return result;
-}
-} // namespace internal
-
-/// \ingroup PkgVariationalImplicit3Ref
-/// Meshes the zero set of `f` (a fitted or interpolated `Variational_implicit_function_3`, a CSG or
-/// morph of them, or any model of `BoundedImplicitFunction_3`) with Surface_mesher, within its bounding
-/// sphere and seeded at its inner points. A facet distance left at 0 becomes a quarter of a fitted
-/// function's tolerance (1/4000 of the sphere's diameter otherwise).
-/// \throws Invalid_input_error as the general overload
-template <class BoundedImplicitFunction, class TriangleMesh>
-void mesh_implicit_surface(const BoundedImplicitFunction& f, TriangleMesh& out,
-                           const Surface_meshing_options& options = Surface_meshing_options())
-{
-  mesh_implicit_surface(f, internal::sphere_centre(f), internal::sphere_radius(f), internal::inner_point_array(f), out,
-                        internal::fitted_options(f, options));
 }
 
 /// \ingroup PkgVariationalImplicit3Ref

@@ -23,6 +23,7 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <functional>
 #include <numeric>
 #include <random>
 #include <sstream>
@@ -60,6 +61,12 @@ inline void check_fitting_options(const Fitting_options& o)
   }
 }
 
+/// Meshes a model's zero set for the fit's mesh check: vertices (user coordinates) and triangles.
+/// make_variational_implicit() passes Surface_mesher here; the loop itself stays free of meshers.
+typedef std::function<void(const Cubic_rbf_model&, std::vector<std::array<double, 3>>&,
+                           std::vector<std::array<std::size_t, 3>>&)>
+    Zero_set_mesher;
+
 /// The function being fitted, evaluated from the solver's current weights (normalized units).
 struct Current_function
 {
@@ -87,9 +94,10 @@ class Fitting_loop
   typedef std::chrono::steady_clock Clock;
 
 public:
-  Fitting_loop(const Oracle& oracle, const Fitting_options& options, Fitting_report& report)
-    : oracle_(oracle), options_(options), report_(report), start_(Clock::now()), rng_(options.seed()),
-      solver_(options.dense_limit())
+  Fitting_loop(const Oracle& oracle, const Fitting_options& options, Fitting_report& report,
+               Zero_set_mesher mesher = Zero_set_mesher())
+    : oracle_(oracle), options_(options), report_(report), mesher_(std::move(mesher)), start_(Clock::now()),
+      rng_(options.seed()), solver_(options.dense_limit())
   {
     const CGAL::Bbox_3& b = oracle.bbox();
     origin_ = {{(b.xmin() + b.xmax()) / 2, (b.ymin() + b.ymax()) / 2, (b.zmin() + b.zmax()) / 2}};
@@ -144,6 +152,11 @@ public:
         Measurement again = measure(f);
         if(!passes(again)) m = std::move(again);
       }
+      // Samples cannot see everything the meshers will: the last word is the mesh itself.
+      if(passes(m) && mesher_ && options_.mesh_check()) {
+        if(report_.mesh_checks < max_mesh_checks) check_by_meshing(f, m);
+        else m.unchecked = true;
+      }
       Fitting_iteration fi;
       fi.iteration = it;
       fi.centers = solver_.size();
@@ -154,12 +167,14 @@ public:
       fi.max_zero_set_error = m.max_zero_set_error;
       fi.mean_error = m.mean_error;
       fi.sign_errors = m.sign_errors.size();
+      fi.mesh_checked = m.mesh_checked;
       fi.seconds = seconds_since(start_);
       report_.iterations.push_back(fi);
 
-      // Keep the best function seen: no sign errors first, then the smallest maximum error.
+      // Keep the best function seen: a converged one, else no sign errors first, then the smallest
+      // maximum error.
       const double score = m.max_error + (m.sign_errors.empty() ? 0.0 : 1.0 + double(m.sign_errors.size()));
-      if(score < best_score) {
+      if(passes(m) || score < best_score) {
         best_score = score;
         best = model_of(f);
         report_.max_error = m.max_error;
@@ -167,6 +182,12 @@ public:
         report_.sign_errors = m.sign_errors.size();
         report_.centers = solver_.size();
         report_.worst = worst_locations(m);
+        report_.surface_points.clear();
+        report_.surface_triangles.clear();
+        if(passes(m) && m.mesh_checked) {
+          report_.surface_points.swap(checked_points_);
+          report_.surface_triangles.swap(checked_triangles_);
+        }
       }
       if(options_.model_callback()) {  // this iteration's function, complete (see Fitting_options)
         Cubic_rbf_model snapshot = model_of(f);
@@ -180,6 +201,7 @@ public:
       if(options_.callback() && !options_.callback()(fi)) { report_.stop_reason = "callback"; break; }
       if(it >= options_.max_iterations()) { report_.stop_reason = "max_iterations"; break; }
       if(options_.time_budget() > 0 && seconds_since(start_) >= options_.time_budget()) { report_.stop_reason = "time_budget"; break; }
+      if(m.unchecked) { report_.stop_reason = "mesh_check_limit"; break; }
       if(solver_.size() >= options_.max_centers()) { report_.stop_reason = "max_centers"; break; }
       if(!select_constraints(m)) { report_.stop_reason = "no_admissible_constraints"; break; }
     }
@@ -194,6 +216,7 @@ private:
   // over fresh samples fluctuates around its limit, and aiming only at samples above the tolerance
   // leaves a long tail of iterations that each add a handful of points.
   static constexpr double select_fraction = 0.7;
+  static constexpr std::size_t max_mesh_checks = 8;  // each costs a meshing of the zero set
 
   struct Candidate
   {
@@ -207,11 +230,16 @@ private:
     std::vector<Validation_grid::Disagreement> zero_set_errors;  // sorted by decreasing error
     std::vector<Validation_grid::Disagreement> weak_nodes;       // right sign, but barely (sorted)
     std::size_t barely_signed = 0;  // weak nodes that block convergence (see measure())
+    bool mesh_checked = false;      // the zero set's mesh was measured (check_by_meshing())
+    bool unchecked = false;         // it passed the samples, but no mesh check was left to confirm it
     double max_surface_error = 0, max_zero_set_error = 0;
     double max_error = 0, mean_error = 0;  // max_error: the larger of both directions
   };
 
-  bool passes(const Measurement& m) const { return m.max_error <= tol_ && m.sign_errors.empty() && m.barely_signed == 0; }
+  bool passes(const Measurement& m) const
+  {
+    return m.max_error <= tol_ && m.sign_errors.empty() && m.barely_signed == 0 && !m.unchecked;
+  }
 
   static double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
@@ -362,6 +390,51 @@ private:
                      [](const Validation_grid::Disagreement& a, const Validation_grid::Disagreement& b) { return a.error > b.error; });
   }
 
+  // The mesh check: the zero set meshed as the user will mesh it, every vertex measured against the
+  // input. Vertices beyond select_fraction * tol join the zero-set errors (they become constraints
+  // with their exact signed distance); the mesh is kept for the report if the function converges.
+  void check_by_meshing(const Current_function& f, Measurement& m)
+  {
+    Cubic_rbf_model snapshot = model_of(f);
+    const double reached = report_.max_error;
+    report_.max_error = m.max_error;  // the mesher's facet distance follows the measured error
+    finish(snapshot);
+    report_.max_error = reached;
+    ++report_.mesh_checks;
+    m.mesh_checked = true;
+    checked_points_.clear();
+    checked_triangles_.clear();
+    const auto t_mesh = Clock::now();
+    try {
+      mesher_(snapshot, checked_points_, checked_triangles_);
+    } catch(const Error&) {  // nothing the mesher could mesh: the check fails
+      checked_points_.clear();
+      checked_triangles_.clear();
+    }
+    report_.seconds_mesh_check += seconds_since(t_mesh);
+    if(checked_points_.empty()) {
+      m.unchecked = true;
+      return;
+    }
+    std::vector<Point_3> q;
+    q.reserve(checked_points_.size());
+    for(const auto& p : checked_points_) q.push_back(Point_3(p[0], p[1], p[2]));
+    const auto t_oracle = Clock::now();
+    const auto closest = oracle_.closest_points(q);
+    const auto inside = oracle_.are_inside(q);
+    report_.seconds_oracle += seconds_since(t_oracle);
+    for(std::size_t i = 0; i < q.size(); ++i) {
+      const Vec3 u = normalize(q[i]), c = normalize(closest[i].first);
+      if(near_rim(c)) continue;
+      const double d = std::sqrt(squared_distance(u, c));
+      m.max_zero_set_error = (std::max)(m.max_zero_set_error, d);
+      if(d > select_fraction * tol_) m.zero_set_errors.push_back({u, inside[i] ? -d : d, d});
+    }
+    std::stable_sort(m.zero_set_errors.begin(), m.zero_set_errors.end(),
+                     [](const Validation_grid::Disagreement& a, const Validation_grid::Disagreement& b) { return a.error > b.error; });
+    m.max_error = (std::max)(m.max_error, m.max_zero_set_error);
+  }
+
   // Well-spread surface points (farthest-point sampling of random ones, creases included) with
   // offsets on both sides.
   void seed_constraints()
@@ -391,7 +464,7 @@ private:
     // measured here is not biased low by them.
     const auto t_oracle = Clock::now();
     std::vector<Surface_sample> s = sampler_->random_samples((std::min)(std::max<std::size_t>(20000, 4 * N), std::size_t(80000)), rng_);
-    const auto v = sampler_->vertex_samples(20000, rng_);
+    const auto v = sampler_->vertex_samples(100000, rng_);  // all of them, up to 100k: one stray vertex is an error too
     const auto c = sampler_->crease_samples(sampler_->number_of_crease_edges() > 0 ? 5000 : 0, rng_);
     s.insert(s.end(), v.begin(), v.end());
     s.insert(s.end(), c.begin(), c.end());
@@ -607,6 +680,9 @@ private:
   const Oracle& oracle_;
   const Fitting_options& options_;
   Fitting_report& report_;
+  Zero_set_mesher mesher_;
+  std::vector<std::array<double, 3>> checked_points_;  // the last mesh check's mesh
+  std::vector<std::array<std::size_t, 3>> checked_triangles_;
   Clock::time_point start_;
   std::mt19937_64 rng_;
   std::array<double, 3> origin_{{0, 0, 0}};
@@ -624,10 +700,11 @@ private:
 
 /// Runs the fitting loop; see make_variational_implicit().
 template <class Oracle>
-Cubic_rbf_model fit_cubic_rbf(const Oracle& oracle, const Fitting_options& options, Fitting_report& report)
+Cubic_rbf_model fit_cubic_rbf(const Oracle& oracle, const Fitting_options& options, Fitting_report& report,
+                              Zero_set_mesher mesher = Zero_set_mesher())
 {
   check_fitting_options(options);
-  Fitting_loop<Oracle> loop(oracle, options, report);
+  Fitting_loop<Oracle> loop(oracle, options, report, std::move(mesher));
   return loop.run();
 }
 
