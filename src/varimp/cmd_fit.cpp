@@ -51,7 +51,8 @@ void write_report(const std::string& path, const VI::Fitting_report& r, double m
        << ",\n  \"converged\": " << (r.converged ? "true" : "false")
        << ",\n  \"stop_reason\": " << json_string(r.stop_reason)
        << ",\n  \"mesh_checks\": " << r.mesh_checks
-       << ",\n  \"dropped_offsets\": " << r.dropped_offsets << ",\n  \"worst\": [";
+       << ",\n  \"dropped_offsets\": " << r.dropped_offsets << ",\n  \"inner_triangles\": " << r.inner_triangles
+       << ",\n  \"worst\": [";
     for(std::size_t i = 0; i < r.worst.size(); ++i)
       os << (i ? ", " : "") << "{\"x\": " << json_number(r.worst[i].point[0]) << ", \"y\": " << json_number(r.worst[i].point[1])
          << ", \"z\": " << json_number(r.worst[i].point[2]) << ", \"error\": " << json_number(r.worst[i].error) << "}";

@@ -110,6 +110,30 @@ TEST(Fitting, SeparateComponentsAreAllFoundAndMeshed)
   EXPECT_EQ(euler(m), 4);
 }
 
+// Two closed spheres that overlap, as a soup: the caps inside the other sphere bound nothing (the
+// inside on both sides). The fit follows the union's boundary and leaves them out, so the result is
+// one closed surface with no wall or bubble inside.
+TEST(Fitting, OverlappingPartsGiveTheUnionWithoutInnerWalls)
+{
+  const Soup s = merged(sphere(1.0, 32), sphere(0.8, 28, Kernel::Point_3(1.1, 0, 0)));
+  VI::Fitting_report r;
+  // (The union's concave crease where the spheres meet cannot be followed to a tight tolerance by a
+  // smooth function: convergence is not what is tested.)
+  const Function f = fit(s, VI::Fitting_options().tolerance(5e-3).max_iterations(12), r);
+  EXPECT_GT(r.inner_triangles, s.triangles.size() / 10);  // the caps
+  EXPECT_LT(r.inner_triangles, s.triangles.size() / 2);
+  // Where the inner caps cross the x axis (0.3 and 1.0) f is clearly negative, not zero (measured
+  // about -0.05: f is smooth, not a distance, deep inside; constraints on the caps would pin it to 0).
+  for(double x : {0.25, 0.3, 1.0, 1.05}) EXPECT_LT(f(Kernel::Point_3(x, 0, 0)), -0.02) << x;
+  Mesh m;
+  VI::mesh_implicit_surface(f, m);
+  EXPECT_TRUE(CGAL::is_closed(m));
+  EXPECT_EQ(components(m), 1u);
+  EXPECT_EQ(euler(m), 2);
+  const Oracle truth(s);
+  for(auto v : m.vertices()) ASSERT_LT(truth.distance(m.point(v)), 0.03 * r.diagonal) << m.point(v);
+}
+
 TEST(Fitting, InsideOutInputGivesTheSameInside)
 {
   const Soup s = reversed(sphere(1.0, 24));
@@ -287,7 +311,9 @@ TEST(FittingRealMesh, SpotBeyondTheDenseLimitConverges)
   const Soup s = VI::read_triangle_soup<Kernel>(path);
   VI::Fitting_report r;
   const double tol = 4e-4;
-  const Function f = fit(s, VI::Fitting_options().tolerance(tol), r);
+  // The solver is under test here: without the mesh check (tested above), which at this tolerance
+  // meshes 20,000 centres finely (measured: 232 s with it, 74 s without).
+  const Function f = fit(s, VI::Fitting_options().tolerance(tol).mesh_check(false), r);
   EXPECT_TRUE(r.converged) << r.stop_reason << " " << r.max_error;
   EXPECT_GT(r.centers, VI::Fitting_options().dense_limit());
   ASSERT_FALSE(r.iterations.empty());

@@ -56,9 +56,10 @@ struct Fitting_report
   double mean_error = 0;                     ///< the result's mean error, relative to the diagonal
   std::size_t sign_errors = 0;               ///< the result's sign errors
   bool converged = false;                    ///< max_error <= tolerance with no sign errors
-  std::string stop_reason;                   ///< "converged", "max_centers", "max_iterations", "time_budget", "callback", "no_admissible_constraints", "mesh_check_limit"
+  std::string stop_reason;                   ///< "converged", "max_centers", "max_iterations", "time_budget", "callback", "no_admissible_constraints", "mesh_check_limit", "stalled" (above 3x the tolerance, no 10% gain in 6 iterations while the centres doubled)
   std::vector<Fitting_error_location> worst;  ///< the result's largest errors (up to 10, apart), worst first
   std::size_t dropped_offsets = 0;           ///< off-surface constraints dropped (could not be placed even after shrinking)
+  std::size_t inner_triangles = 0;           ///< input triangles with the inside on both sides (sheets within a self-intersecting or overlapping input), not followed
   bool lu_fallback = false;                  ///< the solver fell back from Cholesky to LU
   double seconds_oracle = 0;                 ///< building the oracle and querying it
   double seconds_solve = 0;                  ///< factorizations and solves

@@ -24,6 +24,7 @@
 #include <chrono>
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <numeric>
 #include <random>
 #include <sstream>
@@ -117,7 +118,10 @@ public:
     solver_.reserve(options_.max_centers());
 
     const auto t_oracle = Clock::now();
-    Surface_sampler sampler(points_, oracle_.triangles(), oracle_.triangle_signs());
+    std::vector<char> separating = separating_triangles();
+    if(std::find(separating.begin(), separating.end(), char(1)) == separating.end()) separating.clear();  // all, then
+    Surface_sampler sampler(points_, oracle_.triangles(), oracle_.triangle_signs(), separating);
+    report_.inner_triangles = oracle_.triangles().size() - sampler.number_of_separating_triangles();
     sampler_ = &sampler;
     rim_ = std::make_unique<Point_hash_grid>(rim_radius);
     for(const Vec3& p : sampler.boundary_points(rim_radius / 4)) rim_->insert(p);
@@ -202,6 +206,7 @@ public:
       if(it >= options_.max_iterations()) { report_.stop_reason = "max_iterations"; break; }
       if(options_.time_budget() > 0 && seconds_since(start_) >= options_.time_budget()) { report_.stop_reason = "time_budget"; break; }
       if(m.unchecked) { report_.stop_reason = "mesh_check_limit"; break; }
+      if(stalled()) { report_.stop_reason = "stalled"; break; }
       if(solver_.size() >= options_.max_centers()) { report_.stop_reason = "max_centers"; break; }
       if(!select_constraints(m)) { report_.stop_reason = "no_admissible_constraints"; break; }
     }
@@ -289,6 +294,34 @@ private:
       todo.swap(retry);
     }
     report_.dropped_offsets += todo.size();
+  }
+
+  // Which triangles bound the solid: the inside (winding number, as the oracle decides) on one side
+  // and the outside on the other, tested just off the centroid. A sheet inside a self-intersecting
+  // or overlapping input (the lid of a teapot pushed into its body, a leg through a torso) has the
+  // inside on both sides: a zero set there would be a bubble or a wall inside the solid, which the
+  // sign checks then fight, so such sheets get no constraints and are not measured.
+  std::vector<char> separating_triangles() const
+  {
+    const auto& tris = oracle_.triangles();
+    const auto& signs = oracle_.triangle_signs();
+    std::vector<Point_3> q;
+    q.reserve(2 * tris.size());
+    for(std::size_t t = 0; t < tris.size(); ++t) {
+      const Vec3 &a = points_[tris[t][0]], &b = points_[tris[t][1]], &c = points_[tris[t][2]];
+      Vec3 n = cross(sub(b, a), sub(c, a));
+      const double len = norm(n);
+      // Well inside the wall it tests: far below the triangle's size and the tolerance.
+      const double eps = (std::max)(1e-9, (std::min)(0.05 * tol_, 0.1 * std::sqrt(0.5 * len)));
+      for(double& x : n) x *= (len > 0 ? double(signs[t]) / len : 0.0);
+      const Vec3 centre{{(a[0] + b[0] + c[0]) / 3, (a[1] + b[1] + c[1]) / 3, (a[2] + b[2] + c[2]) / 3}};
+      q.push_back(user(add_scaled(centre, eps, n)));
+      q.push_back(user(add_scaled(centre, -eps, n)));
+    }
+    const auto inside = oracle_.are_inside(q);
+    std::vector<char> separating(tris.size());
+    for(std::size_t t = 0; t < tris.size(); ++t) separating[t] = char(inside[2 * t] != inside[2 * t + 1]);
+    return separating;
   }
 
   // The grid of exact signed distances that checks the zero set against the mesh (Validation_grid.h):
@@ -388,6 +421,21 @@ private:
     }
     std::stable_sort(m.zero_set_errors.begin(), m.zero_set_errors.end(),
                      [](const Validation_grid::Disagreement& a, const Validation_grid::Disagreement& b) { return a.error > b.error; });
+  }
+
+  // Far from the tolerance and no longer getting closer while the centres keep growing: an input
+  // this fit cannot follow (walls or gaps far thinner than the tolerance, a huge opening the zero set
+  // must span). Going on to the caps would cost minutes of ever larger solves for nothing.
+  bool stalled() const
+  {
+    const auto& its = report_.iterations;
+    const std::size_t window = 6;
+    if(its.size() < window + 2 || its.back().max_error <= 3 * tol_) return false;
+    const std::size_t split = its.size() - window;
+    double before = std::numeric_limits<double>::infinity(), recent = before;
+    for(std::size_t i = 0; i < split; ++i) before = (std::min)(before, its[i].max_error);
+    for(std::size_t i = split; i < its.size(); ++i) recent = (std::min)(recent, its[i].max_error);
+    return recent > 0.9 * before && its.back().centers >= 2 * its[split - 1].centers;
   }
 
   // The mesh check: the zero set meshed as the user will mesh it, every vertex measured against the

@@ -50,12 +50,16 @@ class Surface_sampler
 {
 public:
   /// `points` in normalized coordinates; `signs[t]` = +1 or -1 turns triangle t outward (the
-  /// oracle's orientation handling).
+  /// oracle's orientation handling). `separating[t]` = 0 marks a triangle with the same side of the
+  /// solid on both of its faces (a sheet inside a self-intersecting or overlapping input, or a doubled
+  /// face turned the other way): it bounds nothing, so it is never sampled. Empty: all separate.
   Surface_sampler(const std::vector<Vec3>& points, const std::vector<std::array<std::size_t, 3>>& triangles,
-                  const std::vector<signed char>& signs, double crease_angle_degrees = 30.0)
-    : points_(points), triangles_(triangles)
+                  const std::vector<signed char>& signs, const std::vector<char>& separating = {},
+                  double crease_angle_degrees = 30.0)
+    : points_(points), triangles_(triangles), separating_(separating)
   {
     const std::size_t T = triangles.size();
+    if(separating_.empty()) separating_.assign(T, 1);
     normals_.resize(T);
     cumulative_area_.resize(T);
     double total = 0;
@@ -63,7 +67,7 @@ public:
       const auto& tri = triangles[t];
       Vec3 n = cross(sub(points[tri[1]], points[tri[0]]), sub(points[tri[2]], points[tri[0]]));
       const double len = norm(n);
-      total += 0.5 * len;
+      if(separating_[t]) total += 0.5 * len;  // a sheet that bounds nothing gets no samples
       cumulative_area_[t] = total;
       const double s = (len > 0 ? double(signs[t]) / len : 0.0);
       normals_[t] = {{n[0] * s, n[1] * s, n[2] * s}};
@@ -74,17 +78,25 @@ public:
 
   double area() const { return area_; }
 
+  /// Triangles that bound the solid (see the constructor).
+  std::size_t number_of_separating_triangles() const
+  {
+    return std::size_t(std::count(separating_.begin(), separating_.end(), char(1)));
+  }
+
   /// `n` area-weighted random points.
   template <class Rng>
   std::vector<Surface_sample> random_samples(std::size_t n, Rng& rng) const
   {
     std::uniform_real_distribution<double> u(0.0, 1.0);
     std::vector<Surface_sample> out;
+    if(!(area_ > 0)) return out;
     out.reserve(n);
     for(std::size_t i = 0; i < n; ++i) {
       const double a = u(rng) * area_;
       std::size_t t = std::size_t(std::lower_bound(cumulative_area_.begin(), cumulative_area_.end(), a) - cumulative_area_.begin());
       t = (std::min)(t, triangles_.size() - 1);
+      while(!separating_[t] && t > 0) --t;  // equal cumulative areas: the sampled triangle precedes
       double r1 = u(rng), r2 = u(rng);
       if(r1 + r2 > 1) { r1 = 1 - r1; r2 = 1 - r2; }
       const auto& tri = triangles_[t];
@@ -190,14 +202,15 @@ private:
       for(int k = 0; k < 3; ++k) {
         const std::size_t a = id[triangles_[t][k]], b = id[triangles_[t][(k + 1) % 3]];
         faces_of_edge[std::minmax(a, b)].push_back(t);
-        if(!seen[a]) { seen[a] = 1; vertex_triangle_.emplace_back(a, t); }
+        if(separating_[t] && !seen[a]) { seen[a] = 1; vertex_triangle_.emplace_back(a, t); }
       }
     const double cos_threshold = std::cos(crease_angle_degrees * M_PI / 180.0);
     for(const auto& [edge, faces] : faces_of_edge) {
       const double len = std::sqrt(squared_distance(points_[edge.first], points_[edge.second]));
       if(faces.size() == 1) {
         boundary_.push_back({edge.first, edge.second, faces[0]});
-      } else if(faces.size() == 2 && dot(normals_[faces[0]], normals_[faces[1]]) < cos_threshold) {
+      } else if(faces.size() == 2 && separating_[faces[0]] && separating_[faces[1]] &&
+                dot(normals_[faces[0]], normals_[faces[1]]) < cos_threshold) {
         creases_.push_back({edge.first, edge.second, faces[0]});
         crease_length_.push_back((crease_length_.empty() ? 0.0 : crease_length_.back()) + len);
       }
@@ -206,6 +219,7 @@ private:
 
   const std::vector<Vec3>& points_;
   const std::vector<std::array<std::size_t, 3>>& triangles_;
+  std::vector<char> separating_;
   std::vector<Vec3> normals_;
   std::vector<double> cumulative_area_;
   double area_ = 0;
