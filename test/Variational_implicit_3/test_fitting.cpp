@@ -40,6 +40,17 @@ std::size_t components(const Mesh& m)
 
 long euler(const Mesh& m) { return long(m.number_of_vertices()) - long(m.number_of_edges()) + long(m.number_of_faces()); }
 
+// Meshes f at the default criteria and checks that it is one closed sphere-like surface.
+Mesh expect_one_closed_sphere(const Function& f)
+{
+  Mesh m;
+  VI::mesh_implicit_surface(f, m);
+  EXPECT_TRUE(CGAL::is_closed(m));
+  EXPECT_EQ(components(m), 1u);
+  EXPECT_EQ(euler(m), 2);
+  return m;
+}
+
 } // namespace
 
 TEST(Fitting, TorusConvergesAndKeepsItsGenus)
@@ -125,11 +136,7 @@ TEST(Fitting, OverlappingPartsGiveTheUnionWithoutInnerWalls)
   // Where the inner caps cross the x axis (0.3 and 1.0) f is clearly negative, not zero (measured
   // about -0.05: f is smooth, not a distance, deep inside; constraints on the caps would pin it to 0).
   for(double x : {0.25, 0.3, 1.0, 1.05}) EXPECT_LT(f(Kernel::Point_3(x, 0, 0)), -0.02) << x;
-  Mesh m;
-  VI::mesh_implicit_surface(f, m);
-  EXPECT_TRUE(CGAL::is_closed(m));
-  EXPECT_EQ(components(m), 1u);
-  EXPECT_EQ(euler(m), 2);
+  const Mesh m = expect_one_closed_sphere(f);
   const Oracle truth(s);
   for(auto v : m.vertices()) ASSERT_LT(truth.distance(m.point(v)), 0.03 * r.diagonal) << m.point(v);
 }
@@ -290,11 +297,7 @@ TEST(FittingRealMesh, SpotConvergesAndKeepsItsTopology)
   const double tol = quick ? 5e-3 : 2e-3;
   const Function f = fit(s, VI::Fitting_options().tolerance(tol), r);
   EXPECT_TRUE(r.converged) << r.stop_reason << " " << r.max_error;
-  Mesh m;
-  VI::mesh_implicit_surface(f, m);
-  EXPECT_TRUE(CGAL::is_closed(m));
-  EXPECT_EQ(components(m), 1u);
-  EXPECT_EQ(euler(m), 2);
+  const Mesh m = expect_one_closed_sphere(f);
   const Oracle truth(s);
   double worst = 0;
   for(auto v : m.vertices()) worst = std::max(worst, CGAL::to_double(truth.distance(m.point(v))) / r.diagonal);

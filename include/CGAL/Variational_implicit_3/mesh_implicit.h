@@ -123,12 +123,7 @@ Implicit_c3t3 make_implicit_mesh_3(const Function& f, const std::array<double, 3
     throw Invalid_input_error("this cell size would make about " + std::to_string(long(cells)) +
                               " tetrahedra; use a larger cell size");
 
-  std::vector<Point_3> inner;
-  for(const auto& p : inner_points) {
-    const Point_3 q(p[0], p[1], p[2]);
-    if(f(q) < 0) inner.push_back(q);
-  }
-  if(inner.empty()) throw Invalid_input_error("no inner point with f < 0: the zero set encloses nothing to mesh");
+  const std::vector<Point_3> inner = internal::points_inside<Point_3>(f, inner_points);
 
   const Point_3 c(centre[0], centre[1], centre[2]);
   double big = radius;

@@ -113,6 +113,19 @@ typedef CGAL::Delaunay_triangulation_3<
             Surface_mesher_traits, CGAL::Surface_mesh_cell_base_3<Surface_mesher_traits>>>>>
     Surface_mesher_triangulation;
 
+// The given inner points where f < 0 indeed (the meshers' seeds); refuses if there is none.
+template <class Point_3, class Function>
+std::vector<Point_3> points_inside(const Function& f, const std::vector<std::array<double, 3>>& inner_points)
+{
+  std::vector<Point_3> inside;
+  for(const auto& p : inner_points) {
+    const Point_3 q(p[0], p[1], p[2]);
+    if(f(q) < 0) inside.push_back(q);
+  }
+  if(inside.empty()) throw Invalid_input_error("no inner point with f < 0: the zero set encloses nothing to mesh");
+  return inside;
+}
+
 // A point on the zero set along the ray from `inner` (f < 0) towards `direction`, found by marching
 // then bisecting; false if the ray leaves the sphere without a sign change.
 template <class Function, class Point_3, class Vector_3>
@@ -215,12 +228,7 @@ void mesh_implicit_surface(const Function& f, const std::array<double, 3>& centr
   const std::pair<double, double> criteria_sd = internal::checked_facet_criteria(radius, options);
   const double size = criteria_sd.first, distance = criteria_sd.second;
 
-  std::vector<Point_3> seeds;
-  for(const auto& p : inner_points) {
-    const Point_3 q(p[0], p[1], p[2]);
-    if(f(q) < 0) seeds.push_back(q);
-  }
-  if(seeds.empty()) throw Invalid_input_error("no inner point with f < 0: the zero set encloses nothing to mesh");
+  const std::vector<Point_3> seeds = internal::points_inside<Point_3>(f, inner_points);
 
   // Implicit_surface_3 wants f < 0 at its sphere's centre: centre it on the first seed, large enough
   // to hold the given sphere.

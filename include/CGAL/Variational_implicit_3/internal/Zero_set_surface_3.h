@@ -25,6 +25,7 @@
 
 #include <boost/math/tools/toms748_solve.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -96,9 +97,19 @@ private:
   std::shared_ptr<std::vector<Slot>> memo_ = std::make_shared<std::vector<Slot>>(memo_slots);
 };
 
+// The surface index of a point between two signs (as the default of Implicit_surface_oracle_3, whose
+// own functor lives in an anonymous namespace and may not be named in a header).
+struct Smaller_sign
+{
+  typedef CGAL::Sign result_type;
+  CGAL::Sign operator()(CGAL::Sign a, CGAL::Sign b) const { return (std::min)(a, b); }
+};
+
 /// Implicit_surface_oracle_3 with a value-interpolating root finder in `Intersect_3`.
 template <class GT, class Surface>
-class Zero_set_oracle_3 : public CGAL::Surface_mesher::Implicit_surface_oracle_3<GT, Surface>
+class Zero_set_oracle_3
+  : public CGAL::Surface_mesher::Implicit_surface_oracle_3<
+        GT, Surface, typename CGAL::Real_embeddable_traits<typename Surface::FT>::Sgn, Smaller_sign>
 {
   typedef typename GT::FT FT;
   typedef typename GT::Point_3 Point_3;
