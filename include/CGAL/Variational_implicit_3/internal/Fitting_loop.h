@@ -408,11 +408,20 @@ private:
     std::vector<Point_3> q;
     q.reserve(x.size());
     for(const Vec3& p : x) q.push_back(user(p));
+    measure_zero_set_points(x, q, m);
+  }
+
+  // Points of the zero set, `x` normalized and `q` the same in user coordinates, measured against the
+  // mesh: the largest distance, and those beyond select_fraction * tol as zero-set errors (sorted,
+  // worst first). Points whose closest mesh point is near a hole's rim do not count (the zero set
+  // must close the hole).
+  void measure_zero_set_points(const std::vector<Vec3>& x, const std::vector<Point_3>& q, Measurement& m)
+  {
     const auto t_oracle = Clock::now();
     const auto closest = oracle_.closest_points(q);
     const auto inside = oracle_.are_inside(q);
     report_.seconds_oracle += seconds_since(t_oracle);
-    for(std::size_t i = 0; i < x.size(); ++i) {
+    for(std::size_t i = 0; i < q.size(); ++i) {
       const Vec3 c = normalize(closest[i].first);
       if(near_rim(c)) continue;
       const double d = std::sqrt(squared_distance(x[i], c));
@@ -466,20 +475,13 @@ private:
     }
     std::vector<Point_3> q;
     q.reserve(checked_points_.size());
-    for(const auto& p : checked_points_) q.push_back(Point_3(p[0], p[1], p[2]));
-    const auto t_oracle = Clock::now();
-    const auto closest = oracle_.closest_points(q);
-    const auto inside = oracle_.are_inside(q);
-    report_.seconds_oracle += seconds_since(t_oracle);
-    for(std::size_t i = 0; i < q.size(); ++i) {
-      const Vec3 u = normalize(q[i]), c = normalize(closest[i].first);
-      if(near_rim(c)) continue;
-      const double d = std::sqrt(squared_distance(u, c));
-      m.max_zero_set_error = (std::max)(m.max_zero_set_error, d);
-      if(d > select_fraction * tol_) m.zero_set_errors.push_back({u, inside[i] ? -d : d, d});
+    std::vector<Vec3> x;
+    x.reserve(checked_points_.size());
+    for(const auto& p : checked_points_) {
+      q.push_back(Point_3(p[0], p[1], p[2]));
+      x.push_back(normalize(q.back()));
     }
-    std::stable_sort(m.zero_set_errors.begin(), m.zero_set_errors.end(),
-                     [](const Validation_grid::Disagreement& a, const Validation_grid::Disagreement& b) { return a.error > b.error; });
+    measure_zero_set_points(x, q, m);
     m.max_error = (std::max)(m.max_error, m.max_zero_set_error);
   }
 
