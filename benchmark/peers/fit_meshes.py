@@ -25,8 +25,8 @@ def run(cmd):
     return p, time.monotonic() - start
 
 
-def compare(varimp, ref, other):
-    c, _ = run([varimp, "compare", ref, other])
+def compare(varimp, ref, other, away=0.0):
+    c, _ = run([varimp, "compare", ref, other] + (["--away-from-holes", str(away)] if away > 0 else []))
     return json.loads(c.stdout) if c.returncode == 0 else {}
 
 
@@ -36,6 +36,16 @@ def judged(cmp):
         return "? | ? | ?"
     return (f"{100 * cmp['hausdorff_ref_to_other']:.3f} | {100 * cmp['hausdorff_other_to_ref']:.3f} "
             f"| {cmp['euler_ref']} / {cmp['euler_other']}")
+
+
+def away(cmp):
+    """H in->out / out->in away from the input's holes, as one cell ("closed" for an input without)."""
+    if "hausdorff_ref_to_other_away_from_holes" not in cmp:
+        return "?"
+    if cmp.get("boundary_edges_ref", 0) == 0:
+        return "closed"
+    return (f"{100 * cmp['hausdorff_ref_to_other_away_from_holes']:.3f} / "
+            f"{100 * cmp['hausdorff_other_to_ref_away_from_holes']:.3f}")
 
 
 def peers(a, path, stem, centers):
@@ -71,6 +81,9 @@ def main():
     ap.add_argument("--poisson", help="the poisson_peer program: run CGAL's Poisson reconstruction beside")
     ap.add_argument("--openvdb", action="store_true", help="run OpenVDB's level set beside (openvdb_peer.py)")
     ap.add_argument("--resolution", default="512", help="OpenVDB voxel = diagonal / this (default 512)")
+    ap.add_argument("--away-from-holes", type=float, default=0.01,
+                    help="also judge our mesh without what lies within this fraction of the diagonal of the "
+                         "input's holes (default 0.01; 0: off)")
     a = ap.parse_args()
     os.makedirs(a.out, exist_ok=True)
     names = a.names or sorted(f for f in os.listdir(a.meshes) if f.rsplit(".", 1)[-1] in ("obj", "off", "ply", "stl"))
@@ -86,7 +99,7 @@ def main():
             print(rows[-1], file=sys.stderr)
             continue
         rep = json.load(open(stem + ".json"))
-        cmp = compare(a.varimp, path, stem + ".off")
+        cmp = compare(a.varimp, path, stem + ".off", a.away_from_holes)
         s = rep["seconds"]
         pct = lambda k: f"{100 * cmp[k]:.3f}" if k in cmp else "?"
         rows.append(
@@ -94,7 +107,8 @@ def main():
             f"| {s['oracle']:.1f} / {s['solve']:.1f} / {s['evaluate']:.1f} | {s['mesh']:.1f} | {s['total']:.1f} "
             f"| {pct('hausdorff_ref_to_other')} | {pct('hausdorff_other_to_ref')} "
             f"| {cmp.get('euler_ref', '?')} / {cmp.get('euler_other', '?')} "
-            f"| {cmp.get('components_ref', '?')} / {cmp.get('components_other', '?')} | {cmp.get('closed_other', '?')} |")
+            f"| {cmp.get('components_ref', '?')} / {cmp.get('components_other', '?')} | {cmp.get('closed_other', '?')} "
+            f"| {away(cmp)} |")
         print(rows[-1], file=sys.stderr, flush=True)
         if a.poisson or a.openvdb:
             peer_rows.append(f"| {name} | {s['total']:.1f} | {judged(cmp)} | {32 * rep['centers'] / 1e6:.2f} "
@@ -102,8 +116,9 @@ def main():
             print(peer_rows[-1], file=sys.stderr, flush=True)
     print(f"tolerance {a.tolerance} of the diagonal, {a.threads} threads, extra flags: '{a.extra}'")
     print("| mesh | faces | centres | stop | fit max error % | oracle / solve / evaluate s | mesh s | total s "
-          "| H in→out % | H out→in % | Euler in / out | components in / out | closed out |")
-    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+          "| H in→out % | H out→in % | Euler in / out | components in / out | closed out "
+          f"| H away from holes ({100 * a.away_from_holes:g}%) in→out / out→in % |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     for r in rows:
         print(r)
     if peer_rows:

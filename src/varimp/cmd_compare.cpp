@@ -8,7 +8,9 @@
 // distance, which works on soups as well as on valid meshes; this is what
 // PMP::approximate_Hausdorff_distance does (random sampling + AABB tree), without requiring a valid
 // polygon mesh. Topology (Euler characteristic, components, closedness) is counted after welding
-// exactly-coincident vertices.
+// exactly-coincident vertices. With --away-from-holes R the Hausdorff distances are also given without
+// what lies within R of REF's holes (its boundary edges): REF's points there, and OTHER's points whose
+// closest point of REF is there — the caps that close REF's holes, the rule the fit judges itself by.
 #include "cli.h"
 #include "command.h"
 #include "json.h"
@@ -17,12 +19,15 @@
 #include <CGAL/Random.h>
 #include <CGAL/Variational_implicit_3/Mesh_oracle_3.h>
 #include <CGAL/Variational_implicit_3/read_triangle_soup.h>
+#include <CGAL/Variational_implicit_3/internal/Point_hash_grid.h>
+#include <CGAL/Variational_implicit_3/internal/Surface_sampler.h>
 #include <CGAL/Variational_implicit_3/internal/parallel.h>
 #include <CGAL/Variational_implicit_3/internal/thread_limit.h>
 
 #include <algorithm>
 #include <cmath>
 #include <iostream>
+#include <memory>
 
 namespace {
 
@@ -63,16 +68,55 @@ std::vector<K::Point_3> surface_samples(const Soup& s, std::size_t n)
 struct Distances
 {
   double max = 0, mean = 0;
+  double max_away = 0;  // max over the points that count away from REF's holes
 };
 
-Distances distances(const std::vector<K::Point_3>& samples, const Oracle& to)
+// Points within `radius` of a boundary edge of a soup (a hole's rim).
+class Rim
+{
+public:
+  Rim(const Soup& s, double radius) : radius_(radius), grid_(radius)
+  {
+    std::vector<VI::internal::Vec3> points;
+    points.reserve(s.points.size());
+    for(const K::Point_3& p : s.points) points.push_back({{p.x(), p.y(), p.z()}});
+    const VI::internal::Surface_sampler sampler(points, s.triangles, std::vector<signed char>(s.triangles.size(), 1));
+    for(const auto& p : sampler.boundary_points(radius / 4)) grid_.insert(p);
+    edges_ = sampler.number_of_boundary_edges();
+  }
+  bool near(const K::Point_3& p) const { return edges_ > 0 && grid_.has_point_within({{p.x(), p.y(), p.z()}}, radius_); }
+  std::size_t edges() const { return edges_; }
+
+private:
+  double radius_;
+  VI::internal::Point_hash_grid grid_;
+  std::size_t edges_ = 0;
+};
+
+// Distances from `samples` to the surface of `to`. A sample counts away from the holes unless
+// `near_hole` says its closest point of `to` (to_is_ref) or the sample itself (otherwise) lies near one.
+Distances distances(const std::vector<K::Point_3>& samples, const Oracle& to, const Rim* rim, bool to_is_ref)
 {
   std::vector<double> d(samples.size());
+  std::vector<char> counts(samples.size(), 1);
   VI::internal::parallel_for_ranges(samples.size(), 256, [&](std::size_t b, std::size_t e) {
-    for(std::size_t i = b; i < e; ++i) d[i] = CGAL::to_double(to.distance(samples[i]));
+    for(std::size_t i = b; i < e; ++i) {
+      if(rim && to_is_ref) {
+        const K::Point_3 c = to.closest_point(samples[i]).first;
+        d[i] = std::sqrt(CGAL::to_double(CGAL::squared_distance(samples[i], c)));
+        counts[i] = !rim->near(c);
+      } else {
+        d[i] = CGAL::to_double(to.distance(samples[i]));
+        if(rim) counts[i] = !rim->near(samples[i]);
+      }
+    }
   });
   Distances r;
-  for(double x : d) { r.max = (std::max)(r.max, x); r.mean += x; }
+  for(std::size_t i = 0; i < d.size(); ++i) {
+    r.max = (std::max)(r.max, d[i]);
+    r.mean += d[i];
+    if(counts[i]) r.max_away = (std::max)(r.max_away, d[i]);
+  }
   if(!d.empty()) r.mean /= double(d.size());
   return r;
 }
@@ -81,10 +125,12 @@ long euler(const VI::Mesh_facts& f) { return long(f.vertices) - long(f.edges) + 
 
 int run(const std::vector<std::string>& args)
 {
-  const varimp::Arguments a(args, {{"--samples", 1}, {"--threads", 1}}, {});
+  const varimp::Arguments a(args, {{"--samples", 1}, {"--threads", 1}, {"--away-from-holes", 1}}, {});
   a.expect_positional(2, "REF_MESH and OTHER_MESH");
   const long n = a.integer("--samples", 200000);
   if(n <= 0) throw varimp::Usage_error("--samples must be positive");
+  const double away = a.real("--away-from-holes", 0.0);
+  if(!(away >= 0 && away < 1)) throw varimp::Usage_error("--away-from-holes must lie in [0, 1) (a fraction of REF's diagonal)");
   const long threads = a.integer("--threads", 0);
   if(threads < 0) throw varimp::Usage_error("--threads must not be negative");
   const VI::internal::Thread_limit limit{int(threads)};
@@ -97,8 +143,9 @@ int run(const std::vector<std::string>& args)
 
   const std::vector<K::Point_3> ref_samples = surface_samples(ref, std::size_t(n));
   const std::vector<K::Point_3> other_samples = surface_samples(other, std::size_t(n));
-  const Distances r2o = distances(ref_samples, other_oracle);
-  const Distances o2r = distances(other_samples, ref_oracle);
+  const std::unique_ptr<Rim> rim = away > 0 ? std::make_unique<Rim>(ref, away * diag) : nullptr;
+  const Distances r2o = distances(ref_samples, other_oracle, rim.get(), false);
+  const Distances o2r = distances(other_samples, ref_oracle, rim.get(), true);
 
   using varimp::json_number;
   std::cout << "{\n  \"diag\": " << json_number(diag)
@@ -112,16 +159,23 @@ int run(const std::vector<std::string>& args)
             << ",\n  \"closed_ref\": " << (ref.facts.closed ? "true" : "false")
             << ",\n  \"closed_other\": " << (other.facts.closed ? "true" : "false")
             << ",\n  \"faces_ref\": " << ref.facts.faces << ",\n  \"faces_other\": " << other.facts.faces
-            << ",\n  \"samples_ref\": " << ref_samples.size() << ",\n  \"samples_other\": " << other_samples.size()
-            << "\n}\n";
+            << ",\n  \"samples_ref\": " << ref_samples.size() << ",\n  \"samples_other\": " << other_samples.size();
+  if(rim)
+    std::cout << ",\n  \"away_from_holes\": " << json_number(away) << ",\n  \"boundary_edges_ref\": " << rim->edges()
+              << ",\n  \"hausdorff_ref_to_other_away_from_holes\": " << json_number(r2o.max_away / diag)
+              << ",\n  \"hausdorff_other_to_ref_away_from_holes\": " << json_number(o2r.max_away / diag);
+  std::cout << "\n}\n";
   return 0;
 }
 
 const varimp::Register_command reg("compare",
-  {"  varimp compare REF_MESH OTHER_MESH [--samples N] [--threads T]\n"
+  {"  varimp compare REF_MESH OTHER_MESH [--samples N] [--threads T] [--away-from-holes R]\n"
    "      JSON: two-sided Hausdorff and mean distances (fractions of REF's diagonal, from every vertex plus\n"
    "      about N area-uniform points per surface, default 200000), Euler characteristic, components,\n"
-   "      closedness (after welding coincident vertices); works on broken meshes (soups) too",
+   "      closedness (after welding coincident vertices); works on broken meshes (soups) too.\n"
+   "      --away-from-holes R adds both Hausdorff distances without what lies within R (a fraction of\n"
+   "      REF's diagonal) of REF's boundary edges: REF's points there and OTHER's points whose closest\n"
+   "      point of REF is there (the caps over REF's holes)",
    run});
 
 } // namespace

@@ -105,6 +105,34 @@ TEST_F(Workflow, CompareReadsBrokenMeshesAsSoups)
   EXPECT_LT(json_value(json, "hausdorff_ref_to_other"), 0.1);
 }
 
+TEST_F(Workflow, CompareAwayFromHolesLeavesOutTheCapsOverTheReferencesHoles)
+{
+  // REF: the unit sphere without its top cap (z > 0.6, a hole of radius 0.8); OTHER: a closed sphere
+  // of radius 1.01. The cap over the hole is up to ~0.4 from REF (its closest points are on the rim);
+  // away from the hole both surfaces are 0.01 apart (plus the tessellation's sag).
+  Soup open;
+  const Soup full = sphere(1.0, 48);
+  open.points = full.points;
+  for(const auto& t : full.triangles) {
+    const double z = (full.points[t[0]].z() + full.points[t[1]].z() + full.points[t[2]].z()) / 3;
+    if(z < 0.6) open.triangles.push_back(t);
+  }
+  const std::string ref = off("open.off", open), other = off("closed.off", sphere(1.01, 48));
+  const Result plain = run("compare " + ref + " " + other);
+  const Result r = run("compare " + ref + " " + other + " --away-from-holes 0.05");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const double diag = json_value(r.out, "diag");
+  EXPECT_GT(json_value(r.out, "boundary_edges_ref"), 0);
+  EXPECT_GT(json_value(r.out, "hausdorff_other_to_ref") * diag, 0.3);
+  EXPECT_LT(json_value(r.out, "hausdorff_other_to_ref_away_from_holes") * diag, 0.02);
+  EXPECT_GT(json_value(r.out, "hausdorff_other_to_ref_away_from_holes") * diag, 0.005);
+  EXPECT_LT(json_value(r.out, "hausdorff_ref_to_other_away_from_holes") * diag, 0.02);
+  // The plain figures are the same with or without the option; without it the extra keys are absent.
+  EXPECT_EQ(json_value(plain.out, "hausdorff_other_to_ref"), json_value(r.out, "hausdorff_other_to_ref"));
+  EXPECT_TRUE(std::isnan(json_value(plain.out, "hausdorff_other_to_ref_away_from_holes")));
+  EXPECT_EQ(run("compare " + ref + " " + other + " --away-from-holes -1").status, 2);
+}
+
 TEST_F(Workflow, CompareRefusesBadInputWithOneLine)
 {
   const std::string s = off("s.off", sphere(1.0, 8));

@@ -36,12 +36,12 @@ struct Fitting_iteration
 };
 
 /// \ingroup PkgVariationalImplicit3Ref
-/// A surface sample where the result is far from the input: where the tolerance was not met (thin
-/// walls, sharp creases, a centre cap too low), for the user to look at.
+/// A place where the result is far from the input: where the tolerance was not met (thin walls,
+/// sharp creases, a centre cap too low), for the user to look at.
 struct Fitting_error_location
 {
-  std::array<double, 3> point{{0, 0, 0}};  ///< on the input surface, user coordinates
-  double error = 0;                        ///< distance to the zero set (first order), relative to the diagonal
+  std::array<double, 3> point{{0, 0, 0}};  ///< a point of the input surface (distance to the zero set) or of the zero set (distance to the input), user coordinates
+  double error = 0;                        ///< that distance (first order on the input side), relative to the diagonal
 };
 
 /// \ingroup PkgVariationalImplicit3Ref
@@ -56,7 +56,7 @@ struct Fitting_report
   double mean_error = 0;                     ///< the result's mean error, relative to the diagonal
   std::size_t sign_errors = 0;               ///< the result's sign errors
   bool converged = false;                    ///< max_error <= tolerance with no sign errors
-  std::string stop_reason;                   ///< "converged", "max_centers", "max_iterations", "time_budget", "callback", "no_admissible_constraints", "mesh_check_limit", "stalled" (above 3x the tolerance, no 10% gain in 6 iterations while the centres doubled)
+  std::string stop_reason;                   ///< "converged", "max_centers", "max_iterations", "time_budget", "callback", "no_admissible_constraints", "mesh_check_limit", "mesh_check_failed" (the mesher found no surface), "stalled" (no 10% gain in 6 iterations, above 3x the tolerance while the centres doubled, or with the largest error at one spot)
   std::vector<Fitting_error_location> worst;  ///< the result's largest errors (up to 10, apart), worst first
   std::size_t dropped_offsets = 0;           ///< off-surface constraints dropped (could not be placed even after shrinking)
   std::size_t inner_triangles = 0;           ///< input triangles with the inside on both sides (sheets within a self-intersecting or overlapping input), not followed

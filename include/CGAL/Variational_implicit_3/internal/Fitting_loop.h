@@ -174,6 +174,7 @@ public:
       fi.mesh_checked = m.mesh_checked;
       fi.seconds = seconds_since(start_);
       report_.iterations.push_back(fi);
+      worst_trail_.push_back(worst_point(m));
 
       // Keep the best function seen: a converged one, else no sign errors first, then the smallest
       // maximum error.
@@ -205,7 +206,7 @@ public:
       if(options_.callback() && !options_.callback()(fi)) { report_.stop_reason = "callback"; break; }
       if(it >= options_.max_iterations()) { report_.stop_reason = "max_iterations"; break; }
       if(options_.time_budget() > 0 && seconds_since(start_) >= options_.time_budget()) { report_.stop_reason = "time_budget"; break; }
-      if(m.unchecked) { report_.stop_reason = "mesh_check_limit"; break; }
+      if(m.unchecked) { report_.stop_reason = m.mesher_failed ? "mesh_check_failed" : "mesh_check_limit"; break; }
       if(stalled()) { report_.stop_reason = "stalled"; break; }
       if(solver_.size() >= options_.max_centers()) { report_.stop_reason = "max_centers"; break; }
       if(!select_constraints(m)) { report_.stop_reason = "no_admissible_constraints"; break; }
@@ -237,6 +238,7 @@ private:
     std::size_t barely_signed = 0;  // weak nodes that block convergence (see measure())
     bool mesh_checked = false;      // the zero set's mesh was measured (check_by_meshing())
     bool unchecked = false;         // it passed the samples, but no mesh check was left to confirm it
+    bool mesher_failed = false;     // ... or the check's mesher found no surface
     double max_surface_error = 0, max_zero_set_error = 0;
     double max_error = 0, mean_error = 0;  // max_error: the larger of both directions
   };
@@ -383,7 +385,9 @@ private:
     // them. The meshers start from the first crossing of such rays, so a bubble or sheet smaller than
     // a grid cell that a seed ray meets would be meshed: it must be seen here.
     const std::vector<Vec3> seeds = inner_points(f);
-    const std::size_t rays = 256;
+    // 256 rays from one seed, fewer from each of many, 2048 in all: at 256 each, ogre's 44 parts cost
+    // about 3 million evaluations an iteration, more than all the rest of the measurement.
+    const std::size_t rays = (std::max)(std::size_t(8), (std::min)(std::size_t(256), 2048 / (std::max)(std::size_t(1), seeds.size())));
     std::vector<std::vector<Vec3>> on_ray(seeds.size() * rays);
     parallel_for_ranges(on_ray.size(), 4, [&](std::size_t b, std::size_t e) {
       for(std::size_t r = b; r < e; ++r) {
@@ -435,16 +439,31 @@ private:
   // Far from the tolerance and no longer getting closer while the centres keep growing: an input
   // this fit cannot follow (walls or gaps far thinner than the tolerance, a huge opening the zero set
   // must span). Going on to the caps would cost minutes of ever larger solves for nothing.
+  // Or stuck at one spot: the worst error of the last iterations sat at the same place without
+  // falling (a wall or gap thinner than the tolerance there: ogre's 0.05% walls held one spot at
+  // 0.4% for forty iterations while the centres crept up).
   bool stalled() const
   {
     const auto& its = report_.iterations;
     const std::size_t window = 6;
-    if(its.size() < window + 2 || its.back().max_error <= 3 * tol_) return false;
+    if(its.size() < window + 2 || its.back().max_error <= tol_) return false;
     const std::size_t split = its.size() - window;
     double before = std::numeric_limits<double>::infinity(), recent = before;
     for(std::size_t i = 0; i < split; ++i) before = (std::min)(before, its[i].max_error);
     for(std::size_t i = split; i < its.size(); ++i) recent = (std::min)(recent, its[i].max_error);
-    return recent > 0.9 * before && its.back().centers >= 2 * its[split - 1].centers;
+    if(!(recent > 0.9 * before)) return false;
+    if(its.back().max_error > 3 * tol_ && its.back().centers >= 2 * its[split - 1].centers) return true;
+    bool one_spot = true;
+    for(std::size_t i = split; i < its.size(); ++i)
+      one_spot = one_spot && squared_distance(worst_trail_[i], worst_trail_.back()) <= 16 * tol_ * tol_;
+    return one_spot;
+  }
+
+  // Where a measurement's largest error lies.
+  static Vec3 worst_point(const Measurement& m)
+  {
+    if(!m.zero_set_errors.empty() && m.max_zero_set_error > m.max_surface_error) return m.zero_set_errors.front().p;
+    return m.surface.empty() ? Vec3{{0, 0, 0}} : m.surface.front().p;
   }
 
   // The mesh check: the zero set meshed as the user will mesh it, every vertex measured against the
@@ -470,7 +489,7 @@ private:
     }
     report_.seconds_mesh_check += seconds_since(t_mesh);
     if(checked_points_.empty()) {
-      m.unchecked = true;
+      m.unchecked = m.mesher_failed = true;
       return;
     }
     std::vector<Point_3> q;
@@ -650,18 +669,29 @@ private:
     return !pending_points_.empty();
   }
 
-  // The largest errors of a measurement, at most 10, each at least 2% of the diagonal from the others.
+  // The largest errors of a measurement, both ways (input samples far from the zero set, zero-set
+  // points far from the input), at most 10, each at least 2% of the diagonal from the others.
   std::vector<Fitting_error_location> worst_locations(const Measurement& m) const
   {
-    std::vector<Fitting_error_location> out;
+    std::vector<std::pair<double, Vec3>> above;
     for(const Candidate& c : m.surface) {
-      if(out.size() >= 10 || c.error <= tol_) break;
-      const Point_3 p = user(c.p);
+      if(c.error <= tol_) break;
+      above.emplace_back(c.error, c.p);
+    }
+    for(const auto& z : m.zero_set_errors) {
+      if(z.error <= tol_) break;
+      above.emplace_back(z.error, z.p);
+    }
+    std::stable_sort(above.begin(), above.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+    std::vector<Fitting_error_location> out;
+    for(const auto& [error, u] : above) {
+      if(out.size() >= 10) break;
+      const Point_3 p = user(u);
       const std::array<double, 3> q{{CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())}};
       bool apart = true;
       for(const auto& o : out)
         apart = apart && squared_distance(o.point, q) > 4e-4 * diagonal_ * diagonal_;
-      if(apart) out.push_back(Fitting_error_location{q, c.error});
+      if(apart) out.push_back(Fitting_error_location{q, error});
     }
     return out;
   }
@@ -733,6 +763,7 @@ private:
   Zero_set_mesher mesher_;
   std::vector<std::array<double, 3>> checked_points_;  // the last mesh check's mesh
   std::vector<std::array<std::size_t, 3>> checked_triangles_;
+  std::vector<Vec3> worst_trail_;  // where each iteration's largest error lay (stalled())
   Clock::time_point start_;
   std::mt19937_64 rng_;
   std::array<double, 3> origin_{{0, 0, 0}};
