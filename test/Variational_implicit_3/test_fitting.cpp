@@ -242,6 +242,14 @@ TEST(Fitting, CapsStopHonestly)
   EXPECT_LE(f.number_of_centers(), 200u);
   EXPECT_GT(r.max_error, 1e-4);
   EXPECT_DOUBLE_EQ(f.tolerance(), r.max_error);
+  // Stopped short, it is judged on its mesh once: the reported error covers every vertex.
+  EXPECT_EQ(r.mesh_checks, 1u);
+  ASSERT_FALSE(r.surface_points.empty());
+  const Oracle truth(t);
+  double worst = 0;
+  for(const auto& p : r.surface_points)
+    worst = (std::max)(worst, CGAL::to_double(truth.distance(Kernel::Point_3(p[0], p[1], p[2]))) / r.diagonal);
+  EXPECT_GE(r.max_error, worst);
 
   std::size_t calls = 0;
   VI::Fitting_report rc;
@@ -253,6 +261,8 @@ TEST(Fitting, CapsStopHonestly)
   EXPECT_EQ(calls, 2u);
   EXPECT_EQ(rc.stop_reason, "callback");
   EXPECT_EQ(rc.iterations.size(), 2u);
+  EXPECT_EQ(rc.mesh_checks, 0u);  // the caller stopped it: no meshing behind its back
+  EXPECT_TRUE(rc.surface_points.empty());
 }
 
 TEST(Fitting, FaceGraphInputs)

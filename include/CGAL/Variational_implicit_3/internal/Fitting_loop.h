@@ -211,6 +211,7 @@ public:
       if(solver_.size() >= options_.max_centers()) { report_.stop_reason = "max_centers"; break; }
       if(!select_constraints(m)) { report_.stop_reason = "no_admissible_constraints"; break; }
     }
+    check_unconverged(best);
     finish(best);
     report_.seconds_total = seconds_since(start_);
     return best;
@@ -476,22 +477,49 @@ private:
     report_.max_error = m.max_error;  // the mesher's facet distance follows the measured error
     finish(snapshot);
     report_.max_error = reached;
-    ++report_.mesh_checks;
     m.mesh_checked = true;
+    if(mesh_and_measure(snapshot, m)) m.max_error = (std::max)(m.max_error, m.max_zero_set_error);
+    else m.unchecked = m.mesher_failed = true;
+  }
+
+  // A fit that stops short of the tolerance (a cap, a stall) is judged on its mesh too: the error it
+  // reports is then the mesh's, which its samples underestimate (ogre: samples 0.125%, mesh 0.41%),
+  // and `varimp fit --mesh` writes that mesh. Not after the time budget or the caller's stop.
+  void check_unconverged(const Cubic_rbf_model& best)
+  {
+    if(report_.converged || !mesher_ || !options_.mesh_check() || best.size() == 0 ||
+       report_.stop_reason == "time_budget" || report_.stop_reason == "callback")
+      return;
+    Cubic_rbf_model snapshot = best;
+    finish(snapshot);
+    Measurement m;
+    if(!mesh_and_measure(snapshot, m)) return;
+    report_.max_error = (std::max)(report_.max_error, m.max_zero_set_error);
+    std::vector<Fitting_error_location> worst = worst_locations(m);
+    worst.insert(worst.end(), report_.worst.begin(), report_.worst.end());
+    std::stable_sort(worst.begin(), worst.end(), [](const auto& a, const auto& b) { return a.error > b.error; });
+    if(worst.size() > 10) worst.resize(10);
+    report_.worst.swap(worst);
+    report_.surface_points.swap(checked_points_);
+    report_.surface_triangles.swap(checked_triangles_);
+  }
+
+  // Meshes `model` (into checked_points_ / checked_triangles_) and measures every vertex against the
+  // input into `m`; false if the mesher found nothing to mesh.
+  bool mesh_and_measure(const Cubic_rbf_model& model, Measurement& m)
+  {
+    ++report_.mesh_checks;
     checked_points_.clear();
     checked_triangles_.clear();
     const auto t_mesh = Clock::now();
     try {
-      mesher_(snapshot, checked_points_, checked_triangles_);
-    } catch(const Error&) {  // nothing the mesher could mesh: the check fails
+      mesher_(model, checked_points_, checked_triangles_);
+    } catch(const Error&) {  // nothing the mesher could mesh
       checked_points_.clear();
       checked_triangles_.clear();
     }
     report_.seconds_mesh_check += seconds_since(t_mesh);
-    if(checked_points_.empty()) {
-      m.unchecked = m.mesher_failed = true;
-      return;
-    }
+    if(checked_points_.empty()) return false;
     std::vector<Point_3> q;
     q.reserve(checked_points_.size());
     std::vector<Vec3> x;
@@ -501,7 +529,7 @@ private:
       x.push_back(normalize(q.back()));
     }
     measure_zero_set_points(x, q, m);
-    m.max_error = (std::max)(m.max_error, m.max_zero_set_error);
+    return true;
   }
 
   // Well-spread surface points (farthest-point sampling of random ones, creases included) with
