@@ -93,8 +93,9 @@ private:
   std::size_t edges_ = 0;
 };
 
-// Distances from `samples` to the surface of `to`. A sample counts away from the holes unless
-// `near_hole` says its closest point of `to` (to_is_ref) or the sample itself (otherwise) lies near one.
+// Distances from `samples` to the surface of `to`. With a rim, a sample counts away from the holes
+// unless its closest point of `to` (when `to` is REF) or the sample itself (a point of REF) lies
+// near one.
 Distances distances(const std::vector<K::Point_3>& samples, const Oracle& to, const Rim* rim, bool to_is_ref)
 {
   std::vector<double> d(samples.size());

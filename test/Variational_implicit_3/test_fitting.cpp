@@ -250,6 +250,16 @@ TEST(Fitting, CapsStopHonestly)
   for(const auto& p : r.surface_points)
     worst = (std::max)(worst, CGAL::to_double(truth.distance(Kernel::Point_3(p[0], p[1], p[2]))) / r.diagonal);
   EXPECT_GE(r.max_error, worst);
+  // Where it is off: worst first, at most 10, 2% of the diagonal apart, the largest being the error.
+  ASSERT_FALSE(r.worst.empty());
+  EXPECT_LE(r.worst.size(), 10u);
+  EXPECT_DOUBLE_EQ(r.worst.front().error, r.max_error);
+  for(std::size_t i = 0; i < r.worst.size(); ++i)
+    for(std::size_t j = 0; j < i; ++j) {
+      EXPECT_GE(r.worst[j].error, r.worst[i].error);
+      const auto &a = r.worst[i].point, &b = r.worst[j].point;
+      EXPECT_GT(std::hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]), 0.02 * r.diagonal);
+    }
 
   std::size_t calls = 0;
   VI::Fitting_report rc;

@@ -495,11 +495,9 @@ private:
     Measurement m;
     if(!mesh_and_measure(snapshot, m)) return;
     report_.max_error = (std::max)(report_.max_error, m.max_zero_set_error);
-    std::vector<Fitting_error_location> worst = worst_locations(m);
+    std::vector<Fitting_error_location> worst = error_locations(m);
     worst.insert(worst.end(), report_.worst.begin(), report_.worst.end());
-    std::stable_sort(worst.begin(), worst.end(), [](const auto& a, const auto& b) { return a.error > b.error; });
-    if(worst.size() > 10) worst.resize(10);
-    report_.worst.swap(worst);
+    report_.worst = spread_worst(std::move(worst));
     report_.surface_points.swap(checked_points_);
     report_.surface_triangles.swap(checked_triangles_);
   }
@@ -697,29 +695,40 @@ private:
     return !pending_points_.empty();
   }
 
-  // The largest errors of a measurement, both ways (input samples far from the zero set, zero-set
-  // points far from the input), at most 10, each at least 2% of the diagonal from the others.
-  std::vector<Fitting_error_location> worst_locations(const Measurement& m) const
+  // The largest errors of a measurement (worst first, at most 10, apart: see spread_worst()).
+  std::vector<Fitting_error_location> worst_locations(const Measurement& m) const { return spread_worst(error_locations(m)); }
+
+  // Every error of a measurement beyond the tolerance, both ways (input samples far from the zero
+  // set, zero-set points far from the input), in user coordinates.
+  std::vector<Fitting_error_location> error_locations(const Measurement& m) const
   {
-    std::vector<std::pair<double, Vec3>> above;
+    std::vector<Fitting_error_location> out;
+    auto add = [&](const Vec3& u, double error) {
+      const Point_3 p = user(u);
+      out.push_back(Fitting_error_location{{{CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())}}, error});
+    };
     for(const Candidate& c : m.surface) {
       if(c.error <= tol_) break;
-      above.emplace_back(c.error, c.p);
+      add(c.p, c.error);
     }
     for(const auto& z : m.zero_set_errors) {
       if(z.error <= tol_) break;
-      above.emplace_back(z.error, z.p);
+      add(z.p, z.error);
     }
-    std::stable_sort(above.begin(), above.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+    return out;
+  }
+
+  // The largest of `locations`, at most 10, each at least 2% of the diagonal from the others.
+  std::vector<Fitting_error_location> spread_worst(std::vector<Fitting_error_location> locations) const
+  {
+    std::stable_sort(locations.begin(), locations.end(), [](const auto& a, const auto& b) { return a.error > b.error; });
     std::vector<Fitting_error_location> out;
-    for(const auto& [error, u] : above) {
+    for(const Fitting_error_location& l : locations) {
       if(out.size() >= 10) break;
-      const Point_3 p = user(u);
-      const std::array<double, 3> q{{CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())}};
       bool apart = true;
       for(const auto& o : out)
-        apart = apart && squared_distance(o.point, q) > 4e-4 * diagonal_ * diagonal_;
-      if(apart) out.push_back(Fitting_error_location{q, error});
+        apart = apart && squared_distance(o.point, l.point) > 4e-4 * diagonal_ * diagonal_;
+      if(apart) out.push_back(l);
     }
     return out;
   }
