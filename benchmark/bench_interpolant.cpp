@@ -235,10 +235,12 @@ std::vector<K::Point_3> random_points(std::size_t n, unsigned seed)
   return p;
 }
 
-// One point at a time on one thread, as the meshers call the functor.
+// One point at a time, as the meshers call the functor; threads 1 sums on one core, 2 lets a call
+// of 12,000 centres or more sum half of them on the Pair_worker (cubic_sum_in_halves.h).
 void BM_EvalSingle(benchmark::State& state)
 {
   const std::size_t n = std::size_t(state.range(0));
+  const Thread_limit limit(int(state.range(1)));
   const auto f = random_function(n);
   const auto q = random_points(1024, 3);
   std::size_t k = 0;
@@ -248,7 +250,7 @@ void BM_EvalSingle(benchmark::State& state)
   }
   state.counters["center_terms/s"] = benchmark::Counter(double(n), benchmark::Counter::kIsIterationInvariantRate);
 }
-BENCHMARK(BM_EvalSingle)->Arg(4000)->Arg(20000)->UseRealTime();
+BENCHMARK(BM_EvalSingle)->ArgsProduct({{4000, 8192, 16000, 50000}, {1, 2}})->ArgNames({"n", "threads"})->UseRealTime();
 
 // The functor's parallel batch evaluation of 1e5 points (2 threads).
 void BM_EvalBatch(benchmark::State& state)

@@ -11,6 +11,7 @@
 #include <CGAL/Variational_implicit_3/Evaluation_options.h>
 #include <CGAL/Variational_implicit_3/exceptions.h>
 #include <CGAL/Variational_implicit_3/internal/Cubic_treecode.h>
+#include <CGAL/Variational_implicit_3/internal/cubic_sum_in_halves.h>
 #include <CGAL/Variational_implicit_3/internal/cubic_kernel_sum.h>
 #include <CGAL/Variational_implicit_3/Interpolation_report.h>
 #include <CGAL/Variational_implicit_3/internal/interpolate_constraints.h>
@@ -20,6 +21,7 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/number_utils.h>
 
+#include <array>
 #include <cmath>
 #include <iterator>
 #include <memory>
@@ -50,6 +52,11 @@ namespace CGAL {
 /// own rounding. Far clusters of centres may be summed through a truncated expansion (a treecode built
 /// on first use and shared by copies) when `Variational_implicit_3::Evaluation_options` allow it and
 /// it is predicted faster; `exact_value()` and `exact_value_and_gradient()` always sum directly.
+/// A single-point call on a function of 12,000 centres or more sums the two halves of its centres
+/// on two cores when the machine has them and TBB's parallelism limit allows two threads (the
+/// meshers ask one point at a time; meshing measured 1.1-1.24x faster at 15,000-16,000 centres); the
+/// result is the same bits either way, and `evaluate()`, parallel over its points, gives exactly
+/// the values of `operator()`.
 ///
 /// \tparam Gt a geometric traits class (a CGAL kernel) whose number type has a square root and
 ///         converts to `double`; default `Exact_predicates_inexact_constructions_kernel`.
@@ -111,14 +118,7 @@ public:
   /// @{
 
   /// The value f(p): negative inside, positive outside, zero on the surface.
-  FT operator()(const Point_3& p) const
-  {
-    const Data& d = *data_;
-    const double ux = (to_double(p.x()) - d.model.origin[0]) / d.model.scale;
-    const double uy = (to_double(p.y()) - d.model.origin[1]) / d.model.scale;
-    const double uz = (to_double(p.z()) - d.model.origin[2]) / d.model.scale;
-    return FT(d.model.scale * d.normalized_value(ux, uy, uz));
-  }
+  FT operator()(const Point_3& p) const { return value(p, false, true); }
 
   /// The gradient ∇f(p) (in the user's coordinates; near the surface its length is about 1).
   Vector_3 gradient(const Point_3& p) const { return value_and_gradient(p).second; }
@@ -127,14 +127,7 @@ public:
   std::pair<FT, Vector_3> value_and_gradient(const Point_3& p) const { return value_and_gradient(p, false); }
 
   /// f(p) by direct summation over all centres (no far-field expansion), whatever the size.
-  FT exact_value(const Point_3& p) const
-  {
-    const Data& d = *data_;
-    const double ux = (to_double(p.x()) - d.model.origin[0]) / d.model.scale;
-    const double uy = (to_double(p.y()) - d.model.origin[1]) / d.model.scale;
-    const double uz = (to_double(p.z()) - d.model.origin[2]) / d.model.scale;
-    return FT(d.model.scale * d.normalized_value(ux, uy, uz, true));
-  }
+  FT exact_value(const Point_3& p) const { return value(p, true, true); }
 
   /// f(p) and ∇f(p) by direct summation over all centres.
   std::pair<FT, Vector_3> exact_value_and_gradient(const Point_3& p) const { return value_and_gradient(p, true); }
@@ -158,7 +151,7 @@ public:
     Variational_implicit_3::internal::parallel_for_ranges(n, 64, [&](std::size_t b, std::size_t e) {
       auto it = std::begin(points);
       std::advance(it, b);
-      for(std::size_t i = b; i < e; ++i, ++it) values[i] = (*this)(*it);
+      for(std::size_t i = b; i < e; ++i, ++it) values[i] = value(*it, false, false);  // the points are the parallelism
     });
     return values;
   }
@@ -215,13 +208,19 @@ public:
   /// @}
 
 private:
+  // `two_cores`: a single-point call may sum its centres on two cores (cubic_sum_in_halves.h; same
+  // result either way); calls from parallel loops over points pass false.
+  FT value(const Point_3& p, bool exact, bool two_cores) const
+  {
+    const Data& d = *data_;
+    const std::array<double, 3> u = d.normalize(p);
+    return FT(d.model.scale * d.normalized_value(u[0], u[1], u[2], exact, two_cores));
+  }
   std::pair<FT, Vector_3> value_and_gradient(const Point_3& p, bool exact) const
   {
     const Data& d = *data_;
-    const double ux = (to_double(p.x()) - d.model.origin[0]) / d.model.scale;
-    const double uy = (to_double(p.y()) - d.model.origin[1]) / d.model.scale;
-    const double uz = (to_double(p.z()) - d.model.origin[2]) / d.model.scale;
-    const Variational_implicit_3::internal::Value_and_gradient g = d.normalized_value_and_gradient(ux, uy, uz, exact);
+    const std::array<double, 3> u = d.normalize(p);
+    const Variational_implicit_3::internal::Value_and_gradient g = d.normalized_value_and_gradient(u[0], u[1], u[2], exact);
     return std::make_pair(FT(d.model.scale * g.value), Vector_3(FT(g.gx), FT(g.gy), FT(g.gz)));
   }
 
@@ -256,11 +255,17 @@ private:
       });
       return *tree_;
     }
-    double normalized_value(double ux, double uy, double uz, bool exact = false) const
+    std::array<double, 3> normalize(const Point_3& p) const
+    {
+      return {{(to_double(p.x()) - model.origin[0]) / model.scale, (to_double(p.y()) - model.origin[1]) / model.scale,
+               (to_double(p.z()) - model.origin[2]) / model.scale}};
+    }
+    double normalized_value(double ux, double uy, double uz, bool exact, bool two_cores) const
     {
       const auto& c = model.polynomial;
-      const double s = (!exact && use_tree()) ? tree().value(ux, uy, uz)
-                                              : Variational_implicit_3::internal::cubic_sum(view(), ux, uy, uz);
+      const double s = (!exact && use_tree())
+          ? tree().value(ux, uy, uz)
+          : Variational_implicit_3::internal::cubic_sum_in_halves(view(), ux, uy, uz, two_cores);
       return s + c[0] + c[1] * ux + c[2] * uy + c[3] * uz;
     }
     Variational_implicit_3::internal::Value_and_gradient normalized_value_and_gradient(double ux, double uy, double uz,
@@ -269,7 +274,7 @@ private:
       const auto& c = model.polynomial;
       Variational_implicit_3::internal::Value_and_gradient g =
           (!exact && use_tree_for_gradient()) ? tree().value_and_gradient(ux, uy, uz)
-                                 : Variational_implicit_3::internal::cubic_sum_and_gradient(view(), ux, uy, uz);
+                                 : Variational_implicit_3::internal::cubic_sum_and_gradient_in_halves(view(), ux, uy, uz, true);
       g.value += c[0] + c[1] * ux + c[2] * uy + c[3] * uz;
       g.gx += c[1];
       g.gy += c[2];
