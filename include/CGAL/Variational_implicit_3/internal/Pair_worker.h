@@ -39,7 +39,8 @@ class Pair_worker
 {
 public:
   /// Runs `first()` and `second()` (each exactly once) and returns when both are done; `second`
-  /// runs on the worker thread when it is free and allowed.
+  /// runs on the worker thread when it is free and allowed. Neither may throw (the worker would be
+  /// left holding a job whose caller is gone).
   template <class First, class Second>
   static void run(const First& first, const Second& second)
   {
