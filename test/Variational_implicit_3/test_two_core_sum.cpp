@@ -112,6 +112,29 @@ TEST(TwoCoreSum, ConcurrentCallersAndThreadLimitsGetTheSameBits)
 #endif
 }
 
+TEST(TwoCoreSum, ParallelLoopsMarkTheirThreadsSoCallsInsideKeepToOneCore)
+{
+  EXPECT_FALSE(VI::internal::in_parallel_loop());
+  const VI::Cubic_rbf_model m = random_model(16000, 4);
+  const Cubic_centers_view c = view(m);
+  const auto q = query_points(4000, 21);
+  std::vector<double> inside(q.size());
+  std::vector<char> marked(q.size(), 0);
+  VI::internal::parallel_for_ranges(q.size(), 16, [&](std::size_t b, std::size_t e) {
+    for(std::size_t i = b; i < e; ++i) {
+      marked[i] = VI::internal::in_parallel_loop();
+      inside[i] = VI::internal::cubic_sum_in_halves(c, q[i][0], q[i][1], q[i][2], true);
+    }
+  });
+  EXPECT_FALSE(VI::internal::in_parallel_loop());
+  for(std::size_t i = 0; i < q.size(); ++i) {
+#ifdef CGAL_LINKED_WITH_TBB
+    EXPECT_TRUE(marked[i]);
+#endif
+    EXPECT_EQ(inside[i], VI::internal::cubic_sum_in_halves(c, q[i][0], q[i][1], q[i][2], true));
+  }
+}
+
 TEST(TwoCoreSum, FunctorBatchEqualsSinglePointCallsAndExactValue)
 {
   const CGAL::Variational_implicit_function_3<K> f(random_model(13000, 11));

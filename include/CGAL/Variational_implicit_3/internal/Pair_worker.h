@@ -15,11 +15,15 @@
 // The worker spins for 0.5 ms after each job (during meshing the next one follows within
 // microseconds), then sleeps on a condition variable. Which half runs where never changes the
 // arithmetic, so results do not depend on the worker.
-// Used only when the machine has two or more cores and TBB's parallelism limit (varimp --threads,
-// Thread_limit) allows two threads; without TBB the package is serial, and so is this.
+// Used only when the machine has two or more cores, TBB's parallelism limit (varimp --threads,
+// Thread_limit) allows two threads and the caller is not inside one of the package's parallel loops
+// (parallel.h; `varimp eval` calls the functor from one); without TBB the package is serial, and so
+// is this.
 
 #ifndef CGAL_VARIATIONAL_IMPLICIT_3_INTERNAL_PAIR_WORKER_H
 #define CGAL_VARIATIONAL_IMPLICIT_3_INTERNAL_PAIR_WORKER_H
+
+#include <CGAL/Variational_implicit_3/internal/parallel.h>
 
 #include <atomic>
 #include <chrono>
@@ -45,7 +49,7 @@ public:
   static void run(const First& first, const Second& second)
   {
     Pair_worker* w = instance();
-    if(w == nullptr || !allowed()) { first(); second(); return; }
+    if(w == nullptr || in_parallel_loop() || !allowed()) { first(); second(); return; }
     int expected = idle;
     if(!w->state_.compare_exchange_strong(expected, claimed)) { first(); second(); return; }
     w->job_ = &second;

@@ -3,7 +3,9 @@
 //
 // A parallel loop over an index range with TBB when the build has it, serial otherwise. Each index
 // is processed exactly once and results must not depend on the order, so answers are the same for
-// any number of threads.
+// any number of threads. Inside its bodies `in_parallel_loop()` is true, which keeps single-point
+// evaluations from also handing half of their work to the Pair_worker: the loop's threads already
+// fill the cores.
 
 #ifndef CGAL_VARIATIONAL_IMPLICIT_3_INTERNAL_PARALLEL_H
 #define CGAL_VARIATIONAL_IMPLICIT_3_INTERNAL_PARALLEL_H
@@ -19,6 +21,13 @@ namespace CGAL {
 namespace Variational_implicit_3 {
 namespace internal {
 
+/// True on a thread while it runs a body of `parallel_for_ranges()`.
+inline bool& in_parallel_loop()
+{
+  static thread_local bool inside = false;
+  return inside;
+}
+
 /// Calls `body(begin, end)` on disjoint sub-ranges covering [0, n); `grain` is the smallest chunk
 /// worth a task.
 template <class Body>
@@ -26,8 +35,15 @@ void parallel_for_ranges(std::size_t n, std::size_t grain, const Body& body)
 {
 #ifdef CGAL_LINKED_WITH_TBB
   if(n > grain) {
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, grain),
-                      [&](const tbb::blocked_range<std::size_t>& r) { body(r.begin(), r.end()); });
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, grain), [&](const tbb::blocked_range<std::size_t>& r) {
+      struct Mark  // restores what it found (nested loops; a body that throws)
+      {
+        bool outer = in_parallel_loop();
+        Mark() { in_parallel_loop() = true; }
+        ~Mark() { in_parallel_loop() = outer; }
+      } mark;
+      body(r.begin(), r.end());
+    });
     return;
   }
 #else
