@@ -118,7 +118,7 @@ public:
   /// @{
 
   /// The value f(p): negative inside, positive outside, zero on the surface.
-  FT operator()(const Point_3& p) const { return value(p, false, true); }
+  FT operator()(const Point_3& p) const { return value(p, false); }
 
   /// The gradient ∇f(p) (in the user's coordinates; near the surface its length is about 1).
   Vector_3 gradient(const Point_3& p) const { return value_and_gradient(p).second; }
@@ -127,7 +127,7 @@ public:
   std::pair<FT, Vector_3> value_and_gradient(const Point_3& p) const { return value_and_gradient(p, false); }
 
   /// f(p) by direct summation over all centres (no far-field expansion), whatever the size.
-  FT exact_value(const Point_3& p) const { return value(p, true, true); }
+  FT exact_value(const Point_3& p) const { return value(p, true); }
 
   /// f(p) and ∇f(p) by direct summation over all centres.
   std::pair<FT, Vector_3> exact_value_and_gradient(const Point_3& p) const { return value_and_gradient(p, true); }
@@ -151,7 +151,7 @@ public:
     Variational_implicit_3::internal::parallel_for_ranges(n, 64, [&](std::size_t b, std::size_t e) {
       auto it = std::begin(points);
       std::advance(it, b);
-      for(std::size_t i = b; i < e; ++i, ++it) values[i] = value(*it, false, false);  // the points are the parallelism
+      for(std::size_t i = b; i < e; ++i, ++it) values[i] = value(*it, false);
     });
     return values;
   }
@@ -208,13 +208,13 @@ public:
   /// @}
 
 private:
-  // `two_cores`: a single-point call may sum its centres on two cores (cubic_sum_in_halves.h; same
-  // result either way); calls from parallel loops over points pass false.
-  FT value(const Point_3& p, bool exact, bool two_cores) const
+  // A single-point call may sum its centres on two cores (cubic_sum_in_halves.h; same result
+  // either way); calls from parallel loops over points keep to their thread.
+  FT value(const Point_3& p, bool exact) const
   {
     const Data& d = *data_;
     const std::array<double, 3> u = d.normalize(p);
-    return FT(d.model.scale * d.normalized_value(u[0], u[1], u[2], exact, two_cores));
+    return FT(d.model.scale * d.normalized_value(u[0], u[1], u[2], exact));
   }
   std::pair<FT, Vector_3> value_and_gradient(const Point_3& p, bool exact) const
   {
@@ -260,12 +260,12 @@ private:
       return {{(to_double(p.x()) - model.origin[0]) / model.scale, (to_double(p.y()) - model.origin[1]) / model.scale,
                (to_double(p.z()) - model.origin[2]) / model.scale}};
     }
-    double normalized_value(double ux, double uy, double uz, bool exact, bool two_cores) const
+    double normalized_value(double ux, double uy, double uz, bool exact) const
     {
       const auto& c = model.polynomial;
       const double s = (!exact && use_tree())
           ? tree().value(ux, uy, uz)
-          : Variational_implicit_3::internal::cubic_sum_in_halves(view(), ux, uy, uz, two_cores);
+          : Variational_implicit_3::internal::cubic_sum_in_halves(view(), ux, uy, uz);
       return s + c[0] + c[1] * ux + c[2] * uy + c[3] * uz;
     }
     Variational_implicit_3::internal::Value_and_gradient normalized_value_and_gradient(double ux, double uy, double uz,
@@ -274,7 +274,7 @@ private:
       const auto& c = model.polynomial;
       Variational_implicit_3::internal::Value_and_gradient g =
           (!exact && use_tree_for_gradient()) ? tree().value_and_gradient(ux, uy, uz)
-                                 : Variational_implicit_3::internal::cubic_sum_and_gradient_in_halves(view(), ux, uy, uz, true);
+                                 : Variational_implicit_3::internal::cubic_sum_and_gradient_in_halves(view(), ux, uy, uz);
       g.value += c[0] + c[1] * ux + c[2] * uy + c[3] * uz;
       g.gx += c[1];
       g.gy += c[2];

@@ -48,6 +48,17 @@ Cubic_centers_view view(const VI::Cubic_rbf_model& m)
   return {m.cx.data(), m.cy.data(), m.cz.data(), m.weights.data(), m.size()};
 }
 
+// Runs `f` with TBB's parallelism limited to one thread, which keeps the worker out: the one-core
+// baseline (without TBB every call is serial anyway).
+template <class F>
+auto on_one_core(const F& f)
+{
+#ifdef CGAL_LINKED_WITH_TBB
+  tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 1);
+#endif
+  return f();
+}
+
 std::vector<std::array<double, 3>> query_points(int count, unsigned seed)
 {
   std::mt19937 rng(seed);
@@ -69,12 +80,12 @@ TEST(TwoCoreSum, HalvesGiveTheSameBitsOnOneOrTwoCoresAndMatchTheWholeSum)
     double scale = 0;  // direct summation's own rounding scale: sum |w_i| |p - c_i|^3 <= sum |w_i| * 2.2
     for(double w : m.weights) scale += std::abs(w) * 2.2;
     for(const auto& p : query_points(300, 5)) {
-      const double two = VI::internal::cubic_sum_in_halves(c, p[0], p[1], p[2], true);
-      const double one = VI::internal::cubic_sum_in_halves(c, p[0], p[1], p[2], false);
+      const double two = VI::internal::cubic_sum_in_halves(c, p[0], p[1], p[2]);
+      const double one = on_one_core([&] { return VI::internal::cubic_sum_in_halves(c, p[0], p[1], p[2]); });
       EXPECT_EQ(two, one) << n;
       EXPECT_NEAR(two, VI::internal::cubic_sum(c, p[0], p[1], p[2]), 1e-14 * scale) << n;
-      const auto g2 = VI::internal::cubic_sum_and_gradient_in_halves(c, p[0], p[1], p[2], true);
-      const auto g1 = VI::internal::cubic_sum_and_gradient_in_halves(c, p[0], p[1], p[2], false);
+      const auto g2 = VI::internal::cubic_sum_and_gradient_in_halves(c, p[0], p[1], p[2]);
+      const auto g1 = on_one_core([&] { return VI::internal::cubic_sum_and_gradient_in_halves(c, p[0], p[1], p[2]); });
       const auto g = VI::internal::cubic_sum_and_gradient(c, p[0], p[1], p[2]);
       EXPECT_EQ(g2.value, g1.value);
       EXPECT_EQ(g2.gx, g1.gx);
@@ -92,14 +103,17 @@ TEST(TwoCoreSum, ConcurrentCallersAndThreadLimitsGetTheSameBits)
   const VI::Cubic_rbf_model m = random_model(16000, 3);
   const Cubic_centers_view c = view(m);
   const auto q = query_points(2000, 9);
-  std::vector<double> serial(q.size());
-  for(std::size_t i = 0; i < q.size(); ++i) serial[i] = VI::internal::cubic_sum_in_halves(c, q[i][0], q[i][1], q[i][2], false);
+  const std::vector<double> serial = on_one_core([&] {
+    std::vector<double> s(q.size());
+    for(std::size_t i = 0; i < q.size(); ++i) s[i] = VI::internal::cubic_sum_in_halves(c, q[i][0], q[i][1], q[i][2]);
+    return s;
+  });
   // Four callers at once: at most one holds the worker, the others sum both halves themselves.
   std::vector<std::vector<double>> out(4, std::vector<double>(q.size()));
   std::vector<std::thread> callers;
   for(std::size_t t = 0; t < out.size(); ++t)
     callers.emplace_back([&, t] {
-      for(std::size_t i = 0; i < q.size(); ++i) out[t][i] = VI::internal::cubic_sum_in_halves(c, q[i][0], q[i][1], q[i][2], true);
+      for(std::size_t i = 0; i < q.size(); ++i) out[t][i] = VI::internal::cubic_sum_in_halves(c, q[i][0], q[i][1], q[i][2]);
     });
   for(std::thread& t : callers) t.join();
   for(const auto& o : out) EXPECT_EQ(o, serial);
@@ -107,7 +121,7 @@ TEST(TwoCoreSum, ConcurrentCallersAndThreadLimitsGetTheSameBits)
   for(int threads : {1, 2}) {
     tbb::global_control limit(tbb::global_control::max_allowed_parallelism, std::size_t(threads));
     for(std::size_t i = 0; i < q.size(); ++i)
-      EXPECT_EQ(VI::internal::cubic_sum_in_halves(c, q[i][0], q[i][1], q[i][2], true), serial[i]) << threads;
+      EXPECT_EQ(VI::internal::cubic_sum_in_halves(c, q[i][0], q[i][1], q[i][2]), serial[i]) << threads;
   }
 #endif
 }
@@ -123,7 +137,7 @@ TEST(TwoCoreSum, ParallelLoopsMarkTheirThreadsSoCallsInsideKeepToOneCore)
   VI::internal::parallel_for_ranges(q.size(), 16, [&](std::size_t b, std::size_t e) {
     for(std::size_t i = b; i < e; ++i) {
       marked[i] = VI::internal::in_parallel_loop();
-      inside[i] = VI::internal::cubic_sum_in_halves(c, q[i][0], q[i][1], q[i][2], true);
+      inside[i] = VI::internal::cubic_sum_in_halves(c, q[i][0], q[i][1], q[i][2]);
     }
   });
   EXPECT_FALSE(VI::internal::in_parallel_loop());
@@ -131,7 +145,7 @@ TEST(TwoCoreSum, ParallelLoopsMarkTheirThreadsSoCallsInsideKeepToOneCore)
 #ifdef CGAL_LINKED_WITH_TBB
     EXPECT_TRUE(marked[i]);
 #endif
-    EXPECT_EQ(inside[i], VI::internal::cubic_sum_in_halves(c, q[i][0], q[i][1], q[i][2], true));
+    EXPECT_EQ(inside[i], VI::internal::cubic_sum_in_halves(c, q[i][0], q[i][1], q[i][2]));
   }
 }
 

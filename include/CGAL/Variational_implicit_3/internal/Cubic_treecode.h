@@ -282,7 +282,7 @@ private:
 
   Cubic_centers_view view(std::uint32_t b, std::uint32_t e) const
   {
-    return {x_.data() + b, y_.data() + b, z_.data() + b, w_.data() + b, std::size_t(e - b)};
+    return Cubic_centers_view{x_.data(), y_.data(), z_.data(), w_.data(), x_.size()}.range(b, e);
   }
 
   // The kd-tree: split at the median of the longest side of the bounding box.

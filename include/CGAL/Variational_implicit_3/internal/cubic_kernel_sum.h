@@ -35,12 +35,20 @@ struct Cubic_centers_view
   const double* z;
   const double* w;
   std::size_t n;
+
+  /// Centres [b, e).
+  Cubic_centers_view range(std::size_t b, std::size_t e) const { return {x + b, y + b, z + b, w + b, e - b}; }
 };
 
 /// A value and gradient, summed over centres.
 struct Value_and_gradient
 {
   double value, gx, gy, gz;
+
+  friend Value_and_gradient operator+(const Value_and_gradient& a, const Value_and_gradient& b)
+  {
+    return {a.value + b.value, a.gx + b.gx, a.gy + b.gy, a.gz + b.gz};
+  }
 };
 
 inline double cubic_sum_scalar(const Cubic_centers_view& c, std::size_t begin, double px, double py,

@@ -4,8 +4,8 @@
 // Direct summation for one point on two cores: the centres split at a fixed index into two halves,
 // the second summed by the Pair_worker while the caller sums the first. The split depends only on
 // the number of centres, never on which thread ran which half, so the result is the same bits with
-// or without the worker; batch evaluation, already parallel over points, calls the same arithmetic
-// without it (`parallel` false), and its values equal the single-point ones exactly.
+// or without the worker; batch evaluation, already parallel over points, runs the same arithmetic
+// without it (Pair_worker stays out of parallel loops), and its values equal the single-point ones.
 
 #ifndef CGAL_VARIATIONAL_IMPLICIT_3_INTERNAL_CUBIC_SUM_IN_HALVES_H
 #define CGAL_VARIATIONAL_IMPLICIT_3_INTERNAL_CUBIC_SUM_IN_HALVES_H
@@ -33,37 +33,31 @@ inline std::size_t cubic_split_index(std::size_t n)
   return n < cubic_split_min ? n : (n / 2) & ~std::size_t(63);
 }
 
-/// Centres [b, e) of `c`.
-inline Cubic_centers_view cubic_centers_range(const Cubic_centers_view& c, std::size_t b, std::size_t e)
-{
-  return {c.x + b, c.y + b, c.z + b, c.w + b, e - b};
-}
-
-/// cubic_sum(), the halves on two cores when `parallel` and the worker is free.
-inline double cubic_sum_in_halves(const Cubic_centers_view& c, double px, double py, double pz, bool parallel)
+/// `sum(c, px, py, pz)` (cubic_sum or cubic_sum_and_gradient) as the sum of its two halves, the
+/// second on the Pair_worker when it is free and allowed (it is not inside the package's parallel
+/// loops, which are already parallel over points).
+template <class Sum>
+auto sum_in_halves(const Cubic_centers_view& c, double px, double py, double pz, const Sum& sum)
 {
   const std::size_t h = cubic_split_index(c.n);
-  if(h == c.n) return cubic_sum(c, px, py, pz);
-  double first = 0, second = 0;
-  auto sum_first = [&] { first = cubic_sum(cubic_centers_range(c, 0, h), px, py, pz); };
-  auto sum_second = [&] { second = cubic_sum(cubic_centers_range(c, h, c.n), px, py, pz); };
-  if(parallel) Pair_worker::run(sum_first, sum_second);
-  else { sum_first(); sum_second(); }
+  if(h == c.n) return sum(c, px, py, pz);
+  decltype(sum(c, px, py, pz)) first{}, second{};
+  Pair_worker::run([&] { first = sum(c.range(0, h), px, py, pz); },
+                   [&] { second = sum(c.range(h, c.n), px, py, pz); });
   return first + second;
 }
 
-/// cubic_sum_and_gradient(), the halves on two cores when `parallel` and the worker is free.
-inline Value_and_gradient cubic_sum_and_gradient_in_halves(const Cubic_centers_view& c, double px, double py,
-                                                           double pz, bool parallel)
+/// cubic_sum() in two halves.
+inline double cubic_sum_in_halves(const Cubic_centers_view& c, double px, double py, double pz)
 {
-  const std::size_t h = cubic_split_index(c.n);
-  if(h == c.n) return cubic_sum_and_gradient(c, px, py, pz);
-  Value_and_gradient first{0, 0, 0, 0}, second{0, 0, 0, 0};
-  auto sum_first = [&] { first = cubic_sum_and_gradient(cubic_centers_range(c, 0, h), px, py, pz); };
-  auto sum_second = [&] { second = cubic_sum_and_gradient(cubic_centers_range(c, h, c.n), px, py, pz); };
-  if(parallel) Pair_worker::run(sum_first, sum_second);
-  else { sum_first(); sum_second(); }
-  return {first.value + second.value, first.gx + second.gx, first.gy + second.gy, first.gz + second.gz};
+  return sum_in_halves(c, px, py, pz, &cubic_sum);
+}
+
+/// cubic_sum_and_gradient() in two halves.
+inline Value_and_gradient cubic_sum_and_gradient_in_halves(const Cubic_centers_view& c, double px, double py,
+                                                           double pz)
+{
+  return sum_in_halves(c, px, py, pz, &cubic_sum_and_gradient);
 }
 
 } // namespace internal
