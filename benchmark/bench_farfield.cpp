@@ -1,11 +1,13 @@
 // Copyright (c) 2026 The Variational_implicit_3 developers.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// Far-field evaluation (issue 6): single-point evaluations per second of the treecode against direct
-// summation (the SIMD kernels) in the same run, with the measured maximum error, at N = 2k ... 200k
-// centres, and on models read from .vif files. See benchmark/README.md, section "Far-field evaluation".
+// Far-field evaluation (issue 6): single-point evaluations per second of the far field
+// (internal/Chebyshev_far_field.h) against direct summation (the SIMD kernels) in the same run, with
+// the build's time and memory and the measured maximum error, at N = 2k ... 200k centres, and on
+// models read from .vif files. See benchmark/README.md, section "Far-field evaluation".
 //
-//   bench_farfield [--sizes 2000 10000 50000 200000] [--order P] [--leaf L] [--repeat R] [--vif MODEL.vif ...]
+//   bench_farfield [--sizes 2000 10000 50000 200000] [--degree P] [--leaf L] [--bound B] [--repeat R]
+//                  [--vif MODEL.vif ...]
 //
 // Synthetic models mimic what the fitting produces: centres on a bumpy closed surface (unit-diagonal
 // box) in triples (a surface point and two offsets at +-0.5% of the diagonal along the normal) with
@@ -14,7 +16,7 @@
 // ask), half uniform in the bounding sphere.
 
 #include <CGAL/Variational_implicit_3/IO.h>
-#include <CGAL/Variational_implicit_3/internal/Cubic_treecode.h>
+#include <CGAL/Variational_implicit_3/internal/Chebyshev_far_field.h>
 #include <CGAL/Variational_implicit_3/internal/cubic_kernel_sum.h>
 
 #include <algorithm>
@@ -33,7 +35,7 @@ namespace {
 
 namespace VI = CGAL::Variational_implicit_3;
 using VI::internal::Cubic_centers_view;
-using VI::internal::Cubic_treecode;
+using VI::internal::Chebyshev_far_field;
 
 struct Model
 {
@@ -144,48 +146,30 @@ double median(std::vector<double> v)
   return v[v.size() / 2];
 }
 
-void run(const std::string& name, const Model& m, const Cubic_treecode::Options& o, int repeat)
+void run(const std::string& name, const Model& m, const Chebyshev_far_field::Options& o, int repeat)
 {
   const Cubic_centers_view v = m.view();
-  Cubic_treecode* tree = nullptr;
-  const double build = seconds_of([&] { tree = new Cubic_treecode(v, o); });
+  Chebyshev_far_field* tree = nullptr;
+  // The query region of the functor: the bounding sphere, here the unit-diagonal box's.
+  const double build = seconds_of([&] { tree = new Chebyshev_far_field(v, {{-0.6, -0.6, -0.6}}, {{0.6, 0.6, 0.6}}, o); });
   const auto q = queries(m, 4000, 11);
   const auto& k = VI::internal::cubic_kernels();
-  // Errors: value and gradient against direct summation, on all query points.
-  double max_err = 0, max_gerr = 0, wsum = 0;
+  double max_err = 0, wsum = 0;
   for(double w : m.w) wsum += std::abs(w);
-  std::vector<double> exact(q.size());
-  for(std::size_t i = 0; i < q.size(); ++i) {
-    const auto& p = q[i];
-    const auto e = VI::internal::cubic_sum_and_gradient(v, p[0], p[1], p[2]);
-    exact[i] = e.value;
-    const double f = tree->value(p[0], p[1], p[2]);
-    const auto g = tree->value_and_gradient(p[0], p[1], p[2]);
-    max_err = std::max({max_err, std::abs(f - e.value), std::abs(g.value - e.value)});
-    max_gerr = std::max(max_gerr, std::sqrt((g.gx - e.gx) * (g.gx - e.gx) + (g.gy - e.gy) * (g.gy - e.gy) +
-                                            (g.gz - e.gz) * (g.gz - e.gz)));
-  }
-  double nf = 0, nn = 0;
-  for(const auto& p : q) { const auto c = tree->traversal_counts(p[0], p[1], p[2]); nf += c.first; nn += c.second; }
-  std::printf("#   %s: %zu nodes; per evaluation %.1f far nodes, %.0f centres summed directly; predicted work %.2f\n",
-              name.c_str(), tree->number_of_nodes(), nf / q.size(), nn / q.size(), tree->predicted_work());
-  for(std::size_t i = 0; i < 3 && i < tree->number_of_nodes(); ++i) {
-    const auto f = tree->node_facts(i);
-    std::printf("#   node %zu: rho %.3g accept r %.3g phi1 %.3g phimax %.3g\n", i, f[0], std::sqrt(f[1]), f[2], f[3]);
-  }
-  // Throughput, single-point calls, one thread; direct and treecode alternate per repetition.
-  std::vector<double> td, tt, tdg, ttg;
+  for(const auto& p : q) max_err = std::max(max_err, std::abs(tree->value(p[0], p[1], p[2]) - k.sum(v, p[0], p[1], p[2])));
+  std::printf("#   %s: %zu cells, %zu leaves (%zu summing directly), %zu fresh starts, %.0f MB, largest estimate %.2g\n",
+              name.c_str(), tree->number_of_cells(), tree->number_of_leaves(), tree->number_of_direct_leaves(),
+              tree->number_of_fresh_starts(), tree->memory() / 1e6, tree->largest_estimate());
+  // Throughput, single-point calls, one thread; direct and far field alternate per repetition.
+  std::vector<double> td, tt;
   volatile double sink = 0;
   for(int r = 0; r < repeat; ++r) {
     td.push_back(seconds_of([&] { for(const auto& p : q) sink = sink + k.sum(v, p[0], p[1], p[2]); }) / q.size());
     tt.push_back(seconds_of([&] { for(const auto& p : q) sink = sink + tree->value(p[0], p[1], p[2]); }) / q.size());
-    tdg.push_back(seconds_of([&] { for(const auto& p : q) sink = sink + VI::internal::cubic_sum_and_gradient(v, p[0], p[1], p[2]).gx; }) / q.size());
-    ttg.push_back(seconds_of([&] { for(const auto& p : q) sink = sink + tree->value_and_gradient(p[0], p[1], p[2]).gx; }) / q.size());
   }
-  const double d = median(td), t = median(tt), dg = median(tdg), tg = median(ttg);
-  std::printf("%-22s %8zu %6.3f %10.0f %10.0f %7.1fx %10.0f %10.0f %7.1fx %9.2e %9.2e %9.2e\n", name.c_str(),
-              m.w.size(), build, 1 / d, 1 / t, d / t, 1 / dg, 1 / tg, dg / tg, max_err, max_gerr,
-              2.2e-16 * wsum * 0.3);
+  const double d = median(td), t = median(tt);
+  std::printf("%-22s %8zu %7.2f %10.0f %10.0f %7.1fx %9.0f %9.2e %9.2e\n", name.c_str(), m.w.size(), build, 1 / d,
+              1 / t, d / t, build / d, max_err, 2.2e-16 * wsum * 0.3);
   std::fflush(stdout);
   delete tree;
 }
@@ -196,23 +180,23 @@ int main(int argc, char** argv)
 {
   std::vector<std::size_t> sizes = {2000, 10000, 50000, 200000};
   std::vector<std::string> vifs;
-  Cubic_treecode::Options o;
+  Chebyshev_far_field::Options o;
   int repeat = 5;
   for(int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if(a == "--sizes") { sizes.clear(); while(i + 1 < argc && argv[i + 1][0] != '-') sizes.push_back(std::stoul(argv[++i])); }
-    else if(a == "--order" && i + 1 < argc) o.order = std::atoi(argv[++i]);
-    else if(a == "--leaf" && i + 1 < argc) o.leaf_size = std::stoul(argv[++i]);
+    else if(a == "--degree" && i + 1 < argc) o.leaf_degree = std::atoi(argv[++i]);
+    else if(a == "--leaf" && i + 1 < argc) o.leaf_centres = std::stoul(argv[++i]);
     else if(a == "--bound" && i + 1 < argc) o.error_bound = std::atof(argv[++i]);
     else if(a == "--repeat" && i + 1 < argc) repeat = std::atoi(argv[++i]);
     else if(a == "--vif") { while(i + 1 < argc && argv[i + 1][0] != '-') vifs.push_back(argv[++i]); }
     else { std::fprintf(stderr, "unknown argument %s\n", a.c_str()); return 2; }
   }
-  std::printf("# order %d, leaf %zu, bound %g (normalized units = fraction of the diagonal), kernel %s, "
-              "median of %d, one thread\n",
-              o.order, o.leaf_size, o.error_bound, VI::internal::cubic_kernels().name, repeat);
-  std::printf("%-22s %8s %6s %10s %10s %8s %10s %10s %8s %9s %9s %9s\n", "model", "N", "build", "direct/s",
-              "tree/s", "speedup", "d+grad/s", "t+grad/s", "speedup", "max_err", "max_gerr", "floor");
+  std::printf("# lowest degree %d, leaf %zu, bound %g (normalized units = fraction of the diagonal), kernel %s, "
+              "median of %d; build on all cores, evaluations on one thread\n",
+              o.leaf_degree, o.leaf_centres, o.error_bound, VI::internal::cubic_kernels().name, repeat);
+  std::printf("%-22s %8s %7s %10s %10s %8s %9s %9s %9s\n", "model", "N", "build_s", "direct/s", "far/s", "speedup",
+              "break_even", "max_err", "floor");
   for(std::size_t n : sizes) run("synthetic", synthetic(n, unsigned(n)), o, repeat);
   for(const std::string& f : vifs) {
     std::ifstream is(f);

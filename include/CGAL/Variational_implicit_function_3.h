@@ -10,7 +10,7 @@
 #include <CGAL/Variational_implicit_3/Cubic_rbf_model.h>
 #include <CGAL/Variational_implicit_3/Evaluation_options.h>
 #include <CGAL/Variational_implicit_3/exceptions.h>
-#include <CGAL/Variational_implicit_3/internal/Cubic_treecode.h>
+#include <CGAL/Variational_implicit_3/internal/Chebyshev_far_field.h>
 #include <CGAL/Variational_implicit_3/internal/cubic_sum_in_halves.h>
 #include <CGAL/Variational_implicit_3/internal/cubic_kernel_sum.h>
 #include <CGAL/Variational_implicit_3/Interpolation_report.h>
@@ -22,6 +22,7 @@
 #include <CGAL/number_utils.h>
 
 #include <array>
+#include <atomic>
 #include <cmath>
 #include <iterator>
 #include <memory>
@@ -47,11 +48,13 @@ namespace CGAL {
 /// Internally the centres live in normalized coordinates (the input's bounding box centred at the
 /// origin with unit diagonal) for conditioning; every member answers in the user's coordinates.
 ///
-/// Evaluation: values and gradients are those of direct summation to within `error_bound()` (a
-/// fraction of the diagonal, default 1e-7; for gradients an absolute bound), up to direct summation's
-/// own rounding. Far clusters of centres may be summed through a truncated expansion (a treecode built
-/// on first use and shared by copies) when `Variational_implicit_3::Evaluation_options` allow it and
-/// it is predicted faster; `exact_value()` and `exact_value_and_gradient()` always sum directly.
+/// Evaluation: values are those of direct summation to within `error_bound()` (a fraction of the
+/// diagonal, default 1e-7), up to direct summation's own rounding. A function of many centres that
+/// is evaluated many times (meshing: millions of calls) switches to its far field: an octree whose
+/// cells interpolate the part of the sum due to centres away from them, built once and shared by
+/// copies (see `Variational_implicit_3::Evaluation_options` for when; 5-7x faster calls at
+/// 6,000-18,000 centres, and the cost of a call no longer grows with the centres). Gradients, and
+/// `exact_value()` and `exact_value_and_gradient()`, always sum directly.
 /// A single-point call on a function of 12,000 centres or more sums the two halves of its centres
 /// on two cores when the machine has them and TBB's parallelism limit allows two threads (the
 /// meshers ask one point at a time; meshing measured 1.1-1.24x faster at 15,000-16,000 centres); the
@@ -124,13 +127,20 @@ public:
   Vector_3 gradient(const Point_3& p) const { return value_and_gradient(p).second; }
 
   /// f(p) and ∇f(p) in one pass over the centres.
-  std::pair<FT, Vector_3> value_and_gradient(const Point_3& p) const { return value_and_gradient(p, false); }
+  std::pair<FT, Vector_3> value_and_gradient(const Point_3& p) const
+  {
+    const Data& d = *data_;
+    const std::array<double, 3> u = d.normalize(p);
+    const Variational_implicit_3::internal::Value_and_gradient g = d.normalized_value_and_gradient(u[0], u[1], u[2]);
+    return std::make_pair(FT(d.model.scale * g.value), Vector_3(FT(g.gx), FT(g.gy), FT(g.gz)));
+  }
 
-  /// f(p) by direct summation over all centres (no far-field expansion), whatever the size.
+  /// f(p) by direct summation over all centres (never the far field), whatever the size.
   FT exact_value(const Point_3& p) const { return value(p, true); }
 
-  /// f(p) and ∇f(p) by direct summation over all centres.
-  std::pair<FT, Vector_3> exact_value_and_gradient(const Point_3& p) const { return value_and_gradient(p, true); }
+  /// f(p) and ∇f(p) by direct summation over all centres (as `value_and_gradient()`: gradients
+  /// always sum directly).
+  std::pair<FT, Vector_3> exact_value_and_gradient(const Point_3& p) const { return value_and_gradient(p); }
 
   /// Evaluates f at every point of `points` and writes the values to `out`, in order. Runs in
   /// parallel when TBB is available; the values are those of `operator()`.
@@ -203,8 +213,12 @@ public:
   /// The evaluation options the function was built with.
   const Variational_implicit_3::Evaluation_options& evaluation_options() const { return data_->options; }
 
-  /// True if evaluation goes through the far-field expansion (builds the hierarchy if the size allows).
-  bool uses_far_field() const { return data_->use_tree(); }
+  /// True if values are evaluated through the far field: from the first call with
+  /// `force_far_field()`, else once the function has been evaluated `far_field_after()` times.
+  bool uses_far_field() const
+  {
+    return data_->tree_built.load() || (data_->eligible() && data_->options.force_far_field());
+  }
   /// @}
 
 private:
@@ -216,44 +230,42 @@ private:
     const std::array<double, 3> u = d.normalize(p);
     return FT(d.model.scale * d.normalized_value(u[0], u[1], u[2], exact));
   }
-  std::pair<FT, Vector_3> value_and_gradient(const Point_3& p, bool exact) const
-  {
-    const Data& d = *data_;
-    const std::array<double, 3> u = d.normalize(p);
-    const Variational_implicit_3::internal::Value_and_gradient g = d.normalized_value_and_gradient(u[0], u[1], u[2], exact);
-    return std::make_pair(FT(d.model.scale * g.value), Vector_3(FT(g.gx), FT(g.gy), FT(g.gz)));
-  }
-
   struct Data
   {
-    typedef Variational_implicit_3::internal::Cubic_treecode Tree;
+    typedef Variational_implicit_3::internal::Chebyshev_far_field Tree;
     Data(Model m, const Variational_implicit_3::Evaluation_options& o) : model(std::move(m)), options(o) {}
     Variational_implicit_3::internal::Cubic_centers_view view() const
     {
       return {model.cx.data(), model.cy.data(), model.cz.data(), model.weights.data(), model.size()};
     }
+    bool eligible() const
+    {
+      return options.error_bound() > 0 && model.size() > 0 && model.size() >= options.far_field_min_centers();
+    }
+    // Counts the calls until the far field pays for itself, then builds it (once, thread-safe: other
+    // callers wait for it) and uses it from then on.
     bool use_tree() const
     {
-      if(!(options.error_bound() > 0) || model.size() < options.far_field_min_centers() || model.size() == 0) return false;
-      const Tree& t = tree();
-      return options.force_far_field() || t.predicted_work() < 0.7;
-    }
-    // The gradient's far path costs about four times the value's (measured 0.7-0.9x of direct
-    // summation where values gain 1.4-2.6x): only where the far field does little direct work.
-    bool use_tree_for_gradient() const
-    {
-      return use_tree() && (options.force_far_field() || tree().predicted_work() < 0.25);
-    }
-    // The hierarchy, built on first use (thread-safe) and shared by every copy of the functor.
-    const Tree& tree() const
-    {
+      if(tree_built.load(std::memory_order_acquire)) return true;
+      if(!eligible()) return false;
+      if(!options.force_far_field() && evaluations.fetch_add(1, std::memory_order_relaxed) + 1 < options.far_field_after())
+        return false;
       std::call_once(tree_once, [this] {
         Tree::Options o;
         o.error_bound = options.error_bound();
-        o.order = options.order();
-        tree_.reset(new Tree(view(), o));
+        o.leaf_degree = options.order();
+        // The meshers ask within the bounding sphere (normalized coordinates here).
+        const auto& b = model.bounding_sphere;
+        std::array<double, 3> lo, hi;
+        for(int a = 0; a < 3; ++a) {
+          const double c = (b[a] - model.origin[a]) / model.scale, r = b[3] / model.scale;
+          lo[a] = c - r;
+          hi[a] = c + r;
+        }
+        tree_.reset(new Tree(view(), lo, hi, o));
+        tree_built.store(true, std::memory_order_release);
       });
-      return *tree_;
+      return true;
     }
     std::array<double, 3> normalize(const Point_3& p) const
     {
@@ -264,17 +276,17 @@ private:
     {
       const auto& c = model.polynomial;
       const double s = (!exact && use_tree())
-          ? tree().value(ux, uy, uz)
+          ? tree_->value(ux, uy, uz)
           : Variational_implicit_3::internal::cubic_sum_in_halves(view(), ux, uy, uz);
       return s + c[0] + c[1] * ux + c[2] * uy + c[3] * uz;
     }
-    Variational_implicit_3::internal::Value_and_gradient normalized_value_and_gradient(double ux, double uy, double uz,
-                                                                                     bool exact = false) const
+    // Gradients sum directly: the interpolant's gradient is worse than its value by about
+    // degree^2 / cell width (measured 1e-4 where values are within 5e-8).
+    Variational_implicit_3::internal::Value_and_gradient normalized_value_and_gradient(double ux, double uy, double uz) const
     {
       const auto& c = model.polynomial;
       Variational_implicit_3::internal::Value_and_gradient g =
-          (!exact && use_tree_for_gradient()) ? tree().value_and_gradient(ux, uy, uz)
-                                 : Variational_implicit_3::internal::cubic_sum_and_gradient_in_halves(view(), ux, uy, uz);
+          Variational_implicit_3::internal::cubic_sum_and_gradient_in_halves(view(), ux, uy, uz);
       g.value += c[0] + c[1] * ux + c[2] * uy + c[3] * uz;
       g.gx += c[1];
       g.gy += c[2];
@@ -283,6 +295,8 @@ private:
     }
     Model model;
     Variational_implicit_3::Evaluation_options options;
+    mutable std::atomic<std::size_t> evaluations{0};
+    mutable std::atomic<bool> tree_built{false};
     mutable std::once_flag tree_once;
     mutable std::unique_ptr<const Tree> tree_;
   };

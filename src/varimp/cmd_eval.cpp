@@ -23,8 +23,8 @@ int run(const std::vector<std::string>& args)
   const VI::internal::Thread_limit limit(int(a.integer("--threads", 0)));
   const auto f = VI::read_VIF<K>(a.positional()[0]);
   const auto points = varimp::read_xyz<K::Point_3>(a.positional()[1]);
-  // Without --exact, large models may evaluate far clusters of centres through the treecode (within
-  // the functor's error bound, 1e-7 of the diagonal); --exact sums directly over every centre.
+  // Without --exact, a large model asked many points switches to its far field (within the
+  // functor's error bound, 1e-7 of the diagonal); --exact sums directly over every centre.
   const bool gradient = a.has("--gradient"), exact = a.has("--exact");
   std::vector<std::string> lines(points.size());
   VI::internal::parallel_for_ranges(points.size(), 64, [&](std::size_t b, std::size_t e) {

@@ -29,7 +29,9 @@ int run(const std::vector<std::string>& args)
   if(a.has("--volume") && (volume.size() < 5 || volume.substr(volume.size() - 5) != ".mesh"))
     throw varimp::Usage_error("--volume writes a Medit file: give it a name ending in .mesh");
   const VI::internal::Thread_limit limit(int(a.integer("--threads", 0)));
-  const auto f = VI::read_VIF<varimp::Kernel>(a.positional()[0]);
+  // Meshing asks millions of values: the far field pays for itself from the first call.
+  const CGAL::Variational_implicit_function_3<varimp::Kernel> f(VI::read_VIF<varimp::Kernel>(a.positional()[0]).model(),
+                                                                VI::Evaluation_options().force_far_field(true));
   VI::Surface_meshing_options o = varimp::meshing_options(a, f.model().scale);
   if(a.has("--cell-size")) {
     o.cell_size(a.real("--cell-size", 0) * f.model().scale);

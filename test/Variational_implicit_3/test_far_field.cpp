@@ -1,11 +1,12 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Far-field (treecode) evaluation against direct summation: error bounds on values and gradients on
-// random and fitted models, near and far from the centres and on them, degenerate layouts of the
-// centres, and the functor's paths (fast, exact, concurrent first calls).
+// Far-field evaluation (internal/Chebyshev_far_field.h) against direct summation: the error bound on
+// random and fitted-like models, near and far from the centres and on them, degenerate layouts of
+// the centres, bounds too tight to interpolate, and the functor's paths (the switch after a number
+// of calls, forced, exact, concurrent first calls).
 #include "interpolant_test_data.h"
 
 #include <CGAL/Variational_implicit_function_3.h>
-#include <CGAL/Variational_implicit_3/internal/Cubic_treecode.h>
+#include <CGAL/Variational_implicit_3/internal/Chebyshev_far_field.h>
 
 #include <gtest/gtest.h>
 
@@ -18,7 +19,7 @@ using namespace varimp_test;
 typedef CGAL::Variational_implicit_function_3<K> Function;
 namespace VI = CGAL::Variational_implicit_3;
 using VI::internal::Cubic_centers_view;
-using VI::internal::Cubic_treecode;
+using VI::internal::Chebyshev_far_field;
 
 namespace {
 
@@ -109,54 +110,56 @@ std::vector<std::array<double, 3>> queries(const Centres& c, unsigned seed)
 
 struct Errors
 {
-  double value = 0, gradient = 0, far_nodes = 0;
+  double value = 0;
+  std::size_t interpolated = 0;  // queries answered by an interpolating cell
 };
 
-// Max errors of the treecode against direct summation; the rounding floor of direct summation
-// (eps times the sum of |w_i| |x - c_i|^3) is subtracted, so what remains is the expansion's error.
-Errors measure(const Centres& c, const Cubic_treecode& t, const std::vector<std::array<double, 3>>& q)
+// Max error against direct summation; the rounding floor of direct summation (eps times the sum of
+// |w_i| |x - c_i|^3) is subtracted, so what remains is the interpolation's error.
+Errors measure(const Centres& c, const Chebyshev_far_field& t, const std::vector<std::array<double, 3>>& q)
 {
   Errors e;
   for(const auto& p : q) {
-    double floor_v = 0, floor_g = 0;
+    double floor = 0;
     for(std::size_t i = 0; i < c.w.size(); ++i) {
       const double dx = p[0] - c.x[i], dy = p[1] - c.y[i], dz = p[2] - c.z[i];
       const double r = std::sqrt(dx * dx + dy * dy + dz * dz);
-      floor_v += std::abs(c.w[i]) * r * r * r;
-      floor_g += 3 * std::abs(c.w[i]) * r * r;
+      floor += std::abs(c.w[i]) * r * r * r;
     }
-    floor_v *= 1e-15;
-    floor_g *= 1e-15;
-    const auto exact = VI::internal::cubic_sum_and_gradient(c.view(), p[0], p[1], p[2]);
+    floor *= 1e-15;
+    const double exact = VI::internal::cubic_sum(c.view(), p[0], p[1], p[2]);
     const double v = t.value(p[0], p[1], p[2]);
-    const auto g = t.value_and_gradient(p[0], p[1], p[2]);
-    EXPECT_TRUE(std::isfinite(v) && std::isfinite(g.value) && std::isfinite(g.gx) && std::isfinite(g.gy) && std::isfinite(g.gz));
-    e.value = std::max({e.value, std::abs(v - exact.value) - floor_v, std::abs(g.value - exact.value) - floor_v});
-    const double ge = std::sqrt((g.gx - exact.gx) * (g.gx - exact.gx) + (g.gy - exact.gy) * (g.gy - exact.gy) +
-                                (g.gz - exact.gz) * (g.gz - exact.gz));
-    e.gradient = std::max(e.gradient, ge - floor_g);
-    e.far_nodes += double(t.traversal_counts(p[0], p[1], p[2]).first);
+    EXPECT_TRUE(std::isfinite(v));
+    e.value = std::max(e.value, std::abs(v - exact) - floor);
+    if(t.interpolates(p[0], p[1], p[2])) ++e.interpolated;
   }
   return e;
 }
 
-Cubic_treecode::Options options(double bound, int order, std::size_t leaf = 32)
+Chebyshev_far_field::Options options(double bound, int degree, std::size_t leaf = 64)
 {
-  Cubic_treecode::Options o;
+  Chebyshev_far_field::Options o;
   o.error_bound = bound;
-  o.order = order;
-  o.leaf_size = leaf;
-  o.centres_per_coefficient = 0.5;  // expand small nodes too, so that the tests exercise the far field
+  o.leaf_degree = degree;
+  o.leaf_centres = leaf;
   return o;
 }
 
-void expect_within_bound(const Centres& c, double bound, int order, bool expect_far = true)
+// The octree over the centres and the box [-1, 1]^3 (queries farther out are summed directly).
+Chebyshev_far_field far_field(const Centres& c, const Chebyshev_far_field::Options& o)
 {
-  const Cubic_treecode t(c.view(), options(bound, order));
-  const Errors e = measure(c, t, queries(c, 5));
-  EXPECT_LE(e.value, bound) << "order " << order << ", bound " << bound;
-  EXPECT_LE(e.gradient, bound) << "order " << order << ", bound " << bound;
-  if(expect_far) EXPECT_GT(e.far_nodes, 0) << "the far field was never used: the test would prove nothing";
+  return Chebyshev_far_field(c.view(), {{-1, -1, -1}}, {{1, 1, 1}}, o);
+}
+
+void expect_within_bound(const Centres& c, double bound, int degree)
+{
+  const Chebyshev_far_field t = far_field(c, options(bound, degree));
+  const auto q = queries(c, 5);
+  const Errors e = measure(c, t, q);
+  EXPECT_LE(e.value, bound) << "degree " << degree << ", bound " << bound;
+  EXPECT_LE(t.largest_estimate(), bound);
+  // Most queries lie in the box, and there the cells interpolate: else the test would prove nothing.
+  EXPECT_GT(e.interpolated, q.size() / 2) << "degree " << degree << ", bound " << bound;
 }
 
 } // namespace
@@ -164,42 +167,29 @@ void expect_within_bound(const Centres& c, double bound, int order, bool expect_
 TEST(FarField, RandomModelsStayWithinTheBound)
 {
   const Centres c = random_cube(3000, 1);
-  for(int order : {4, 6, 10})
-    for(double bound : {1e-3, 1e-5, 1e-7}) expect_within_bound(c, bound, order, bound >= 1e-5);
+  for(int degree : {4, 6, 10})
+    for(double bound : {1e-3, 1e-5, 1e-7}) expect_within_bound(c, bound, degree);
 }
 
 TEST(FarField, FittedLikeModelsWithLargeCancellingWeightsStayWithinTheBound)
 {
+  // The case a treecode cannot serve: sum |w| ~ 1e6 for an O(1) sum.
   const Centres c = fitted_like(6000, 2);
-  for(int order : {6, 10})
-    for(double bound : {1e-2, 1e-4, 1e-7}) expect_within_bound(c, bound, order, bound >= 1e-4);
+  ASSERT_GT(c.abs_weight_sum(), 1e5);
+  for(int degree : {4, 6})
+    for(double bound : {1e-2, 1e-4, 1e-7}) expect_within_bound(c, bound, degree);
 }
 
-TEST(FarField, EstimateBoundsTheMeasuredErrorOfEveryNode)
+TEST(FarField, BoundsTooTightToInterpolateFallBackToDirectSums)
 {
-  // The acceptance rule rests on the estimate: check it node by node, on a sphere around each node.
-  const Centres c = fitted_like(3000, 3);
-  for(int order : {4, 8}) {
-    const Cubic_treecode t(c.view(), options(1e-7, order));
-    std::size_t checked = 0;
-    for(std::size_t i = 0; i < t.number_of_nodes(); ++i) {
-      const auto f = t.node_facts(i);
-      const auto ctr = t.node_centre(i);
-      if(!(f[2] > 0)) continue;  // not expanded
-      for(double ratio : {0.5, 0.3, 0.15}) {
-        const double r = f[0] / ratio;
-        const double est = t.node_error_estimate(i, r);
-        for(int k = 0; k < 64; ++k) {
-          const double zc = 1 - 2 * (k + 0.5) / 64, rr = std::sqrt(1 - zc * zc), ph = 2.39996 * k;
-          const auto ed = t.node_expansion_and_direct(i, ctr[0] + r * rr * std::cos(ph), ctr[1] + r * rr * std::sin(ph),
-                                                       ctr[2] + r * zc);
-          EXPECT_LE(std::abs(ed.first - ed.second), est + 1e-14 * c.abs_weight_sum()) << "node " << i << " t " << ratio;
-        }
-        ++checked;
-      }
-    }
-    EXPECT_GT(checked, 10u);
-  }
+  // Below what the interpolants reach, cells start afresh from their far centres, and leaves that
+  // still miss sum every centre directly: values stay within the bound (up to rounding).
+  const Centres c = fitted_like(900, 3);
+  const double bound = 1e-13;
+  const Chebyshev_far_field t = far_field(c, options(bound, 4));
+  EXPECT_GT(t.number_of_fresh_starts() + t.number_of_direct_leaves(), 0u);
+  const Errors e = measure(c, t, queries(c, 4));
+  EXPECT_LE(e.value, bound);
 }
 
 TEST(FarField, DegenerateLayouts)
@@ -219,24 +209,31 @@ TEST(FarField, DegenerateLayouts)
   for(Centres* c : {&plane, &line, &duplicates, &cluster}) {
     project_side_conditions(*c);
     for(double bound : {1e-3, 1e-7}) {
-      const Cubic_treecode t(c->view(), options(bound, 6));
+      const Chebyshev_far_field t = far_field(*c, options(bound, 6));
       const Errors e = measure(*c, t, queries(*c, 6));
       EXPECT_LE(e.value, bound);
-      EXPECT_LE(e.gradient, bound);
+      EXPECT_GT(e.interpolated, 0u);
     }
   }
 }
 
-TEST(FarField, EmptyAndTinySets)
+TEST(FarField, EmptyAndTinySetsAndPointsOutside)
 {
   Centres none;
-  const Cubic_treecode t0(none.view(), options(1e-7, 6));
+  const Chebyshev_far_field t0 = far_field(none, options(1e-7, 6));
   EXPECT_EQ(t0.value(0.1, 0.2, 0.3), 0.0);
   Centres one;
   one.add(0.1, 0.2, 0.3, 2.0);
-  const Cubic_treecode t1(one.view(), options(1e-7, 6));
+  const Chebyshev_far_field t1 = far_field(one, options(1e-7, 6));
   EXPECT_NEAR(t1.value(0.1, 0.2, 1.3), 2.0, 1e-15);
   EXPECT_EQ(t1.value(0.1, 0.2, 0.3), 0.0);
+  // Outside the octree and not finite: direct summation's answer.
+  const Centres c = random_cube(500, 9);
+  const Chebyshev_far_field t = far_field(c, options(1e-7, 6));
+  EXPECT_FALSE(t.interpolates(5, 0, 0));
+  EXPECT_EQ(t.value(5, 0, 0), VI::internal::cubic_sum(c.view(), 5, 0, 0));
+  EXPECT_FALSE(t.interpolates(std::nan(""), 0, 0));
+  EXPECT_TRUE(std::isnan(t.value(std::nan(""), 0, 0)));
 }
 
 namespace {
@@ -248,51 +245,77 @@ Function fitted_sphere(const VI::Evaluation_options& o)
   return Function(exact.model(), o);
 }
 
+std::vector<K::Point_3> functor_queries(const Function& f, unsigned seed)
+{
+  const double diag = f.model().scale;
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-1.6, 1.6);
+  std::vector<K::Point_3> pts;
+  for(int i = 0; i < 300; ++i) pts.emplace_back(3 + u(rng), -1 + u(rng), 2 + u(rng));
+  for(std::size_t i = 0; i < f.model().size(); i += 97)  // on the centres
+    pts.emplace_back(f.model().origin[0] + diag * f.model().cx[i], f.model().origin[1] + diag * f.model().cy[i],
+                     f.model().origin[2] + diag * f.model().cz[i]);
+  return pts;
+}
+
 } // namespace
 
 TEST(FarFieldFunctor, FastAndExactPathsAgreeToTheBound)
 {
   for(double bound : {1e-4, 1e-7}) {
-    const Function f = fitted_sphere(VI::Evaluation_options().error_bound(bound).far_field_min_centers(0).force_far_field(true).order(6));
+    const Function f = fitted_sphere(VI::Evaluation_options().error_bound(bound).far_field_min_centers(0).force_far_field(true));
     ASSERT_TRUE(f.uses_far_field());
     const double diag = f.model().scale;
-    std::mt19937 rng(7);
-    std::uniform_real_distribution<double> u(-1.6, 1.6);
-    double ev = 0, eg = 0;
-    std::vector<K::Point_3> pts;
-    for(int i = 0; i < 300; ++i) pts.emplace_back(3 + u(rng), -1 + u(rng), 2 + u(rng));
-    for(std::size_t i = 0; i < f.model().size(); i += 97)  // on the centres
-      pts.emplace_back(f.model().origin[0] + diag * f.model().cx[i], f.model().origin[1] + diag * f.model().cy[i],
-                       f.model().origin[2] + diag * f.model().cz[i]);
+    const auto pts = functor_queries(f, 7);
+    double ev = 0;
     for(const auto& p : pts) {
-      const auto a = f.value_and_gradient(p), b = f.exact_value_and_gradient(p);
-      ev = std::max({ev, std::abs(f(p) - f.exact_value(p)), std::abs(a.first - b.first)});
-      eg = std::max(eg, std::sqrt((a.second - b.second).squared_length()));
-      EXPECT_NEAR(a.first, f(p), 2 * bound * diag);
+      ev = std::max(ev, std::abs(f(p) - f.exact_value(p)));
+      const auto a = f.value_and_gradient(p), b = f.exact_value_and_gradient(p);  // gradients sum directly
+      EXPECT_EQ(a.first, b.first);
+      EXPECT_EQ(a.second, b.second);
+      EXPECT_NEAR(a.first, f(p), bound * diag * 1.0001 + 1e-12 * diag);
     }
     EXPECT_LE(ev, bound * diag * 1.0001 + 1e-12 * diag);
-    EXPECT_LE(eg, bound * 1.0001 + 1e-12);
     // Batch evaluation gives operator()'s values.
     const std::vector<double> batch = f.evaluate(pts);
     for(std::size_t i = 0; i < pts.size(); ++i) EXPECT_EQ(batch[i], f(pts[i]));
   }
 }
 
+TEST(FarFieldFunctor, SwitchesAfterTheGivenNumberOfCalls)
+{
+  const std::size_t after = 50;
+  const Function f = fitted_sphere(VI::Evaluation_options().far_field_min_centers(0).far_field_after(after));
+  const auto pts = functor_queries(f, 3);
+  ASSERT_GT(pts.size(), after);
+  for(std::size_t i = 0; i + 1 < after; ++i) {
+    EXPECT_FALSE(f.uses_far_field());
+    EXPECT_EQ(f(pts[i]), f.exact_value(pts[i]));  // direct until then, and exact_value() never counts
+  }
+  (void)f(pts[after]);
+  EXPECT_TRUE(f.uses_far_field());
+  const Function copy = f;  // copies share the far field
+  EXPECT_TRUE(copy.uses_far_field());
+  for(const auto& p : pts) EXPECT_NEAR(copy(p), f.exact_value(p), 1e-7 * f.model().scale * 1.0001 + 1e-12 * f.model().scale);
+}
+
 TEST(FarFieldFunctor, SmallModelsAndZeroBoundSumDirectly)
 {
-  const Function d = fitted_sphere(VI::Evaluation_options());
-  EXPECT_FALSE(d.uses_far_field());
+  const Function d = fitted_sphere(VI::Evaluation_options().far_field_after(1));  // 800 centres: below the size
   const Function z = fitted_sphere(VI::Evaluation_options().error_bound(0).far_field_min_centers(0).force_far_field(true));
-  EXPECT_FALSE(z.uses_far_field());
   const K::Point_3 p(3.2, -0.9, 2.5);
-  EXPECT_EQ(d(p), d.exact_value(p));
-  EXPECT_EQ(z(p), z.exact_value(p));
+  for(int i = 0; i < 3; ++i) {
+    EXPECT_EQ(d(p), d.exact_value(p));
+    EXPECT_EQ(z(p), z.exact_value(p));
+  }
+  EXPECT_FALSE(d.uses_far_field());
+  EXPECT_FALSE(z.uses_far_field());
   EXPECT_THROW(fitted_sphere(VI::Evaluation_options().error_bound(-1)), VI::Invalid_input_error);
 }
 
-TEST(FarFieldFunctor, ConcurrentFirstCallsBuildOneHierarchyAndAgree)
+TEST(FarFieldFunctor, ConcurrentFirstCallsBuildOneFarFieldAndAgree)
 {
-  const Function f = fitted_sphere(VI::Evaluation_options().error_bound(1e-5).far_field_min_centers(0).force_far_field(true).order(6));
+  const Function f = fitted_sphere(VI::Evaluation_options().error_bound(1e-5).far_field_min_centers(0).force_far_field(true));
   std::vector<K::Point_3> pts;
   std::mt19937 rng(8);
   std::uniform_real_distribution<double> u(-1.5, 1.5);
@@ -301,13 +324,10 @@ TEST(FarFieldFunctor, ConcurrentFirstCallsBuildOneHierarchyAndAgree)
   std::vector<std::thread> threads;
   for(int t = 0; t < 4; ++t)
     threads.emplace_back([&, t] {
-      const Function copy = f;  // copies share the hierarchy
-      for(std::size_t i = 0; i < pts.size(); ++i) out[t][i] = (t % 2) ? copy(pts[i]) : CGAL::to_double(copy.value_and_gradient(pts[i]).first);
+      const Function copy = f;  // copies share the far field
+      for(std::size_t i = 0; i < pts.size(); ++i) out[t][i] = copy(pts[i]);
     });
   for(auto& th : threads) th.join();
-  for(std::size_t i = 0; i < pts.size(); ++i) {
-    EXPECT_EQ(out[1][i], out[3][i]);
-    EXPECT_EQ(out[0][i], out[2][i]);
-    EXPECT_EQ(out[1][i], f(pts[i]));
-  }
+  for(std::size_t i = 0; i < pts.size(); ++i)
+    for(int t = 0; t < 4; ++t) EXPECT_EQ(out[t][i], f(pts[i]));
 }

@@ -1,8 +1,8 @@
 // Copyright (c) 2026 The Variational_implicit_3 developers.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// How a Variational_implicit_function_3 evaluates: the error bound of its far-field (treecode)
-// evaluation and when that evaluation is used.
+// How a Variational_implicit_function_3 evaluates: the error bound of its far-field evaluation and
+// when that evaluation is used.
 
 #ifndef CGAL_VARIATIONAL_IMPLICIT_3_EVALUATION_OPTIONS_H
 #define CGAL_VARIATIONAL_IMPLICIT_3_EVALUATION_OPTIONS_H
@@ -15,36 +15,43 @@ namespace Variational_implicit_3 {
 /// \ingroup PkgVariationalImplicit3Ref
 /// Options of the evaluation of a `Variational_implicit_function_3`, with fluent setters.
 ///
-/// Far clusters of centres may be summed through a truncated expansion (a treecode) instead of
-/// directly. The expansion's estimated error, summed over the clusters a call uses, stays within
-/// `error_bound()` (a fraction of the bounding-box diagonal for values; an absolute bound for
-/// gradients, whose length is about 1 near the surface). The hierarchy is built on the first call
-/// that needs it, and used only if the function has at least `far_field_min_centers()` centres and
-/// the hierarchy predicts, on sample points, that it does less than 70% of direct summation's work
-/// (unless `force_far_field()`): with the large, cancelling weights of fitted models, a tight
-/// bound often leaves most centres near, and direct summation with SIMD is then faster.
+/// The far field: an octree over the function's bounding sphere whose cells interpolate (tensor
+/// Chebyshev polynomials) the part of the sum due to the centres outside the cell's neighbourhood;
+/// a call adds the centres of its cell's neighbourhood directly. The estimated interpolation errors
+/// stay within `error_bound()` (a fraction of the bounding-box diagonal). Building it costs about as
+/// much as 500,000 to 1,000,000 direct evaluations (1.2 s at 6,500 centres, 5-6 s at 16,000 on two
+/// cores, 40-60 MB), and a call then costs 0.4-0.9 us whatever the number of centres. So a function
+/// of at least `far_field_min_centers()` centres counts its calls and builds the far field at the
+/// `far_field_after()`-th, about the build's own cost: a short use never pays for it, a long one
+/// (meshing: millions of calls) pays at most once more. `force_far_field()` builds it at the first
+/// call. Gradients always sum directly.
 class Evaluation_options
 {
 public:
-  /// The bound on evaluation errors (default 1e-7 of the diagonal; 0: always sum directly).
+  /// The bound on evaluation errors of values (default 1e-7 of the diagonal; 0: always sum directly).
   Evaluation_options& error_bound(double b) { bound_ = b; return *this; }
-  /// Functions with fewer centres always sum directly (default 20000).
+  /// Functions with fewer centres always sum directly (default 4000).
   Evaluation_options& far_field_min_centers(std::size_t n) { min_centers_ = n; return *this; }
-  /// Use the far field whenever the size allows, even where it is predicted slower (tests, benchmarks).
+  /// The far field is built at this call of a function (default 500,000).
+  Evaluation_options& far_field_after(std::size_t calls) { after_ = calls; return *this; }
+  /// Build the far field at the first call (if the size and the bound allow one).
   Evaluation_options& force_far_field(bool b) { force_ = b; return *this; }
-  /// The degree of the expansion (default 10, at most 16).
+  /// The lowest degree of the cells' interpolants (default 6, 2 to 16); large cells raise theirs
+  /// until their estimated error is within the bound.
   Evaluation_options& order(int p) { order_ = p; return *this; }
 
   double error_bound() const { return bound_; }                       ///< see the setter
   std::size_t far_field_min_centers() const { return min_centers_; }  ///< see the setter
+  std::size_t far_field_after() const { return after_; }              ///< see the setter
   bool force_far_field() const { return force_; }                     ///< see the setter
   int order() const { return order_; }                                ///< see the setter
 
 private:
   double bound_ = 1e-7;
-  std::size_t min_centers_ = 20000;
+  std::size_t min_centers_ = 4000;
+  std::size_t after_ = 500000;
   bool force_ = false;
-  int order_ = 10;
+  int order_ = 6;
 };
 
 } // namespace Variational_implicit_3
