@@ -52,8 +52,8 @@ namespace CGAL {
 /// diagonal, default 1e-7), up to direct summation's own rounding. A function of many centres that
 /// is evaluated many times (meshing: millions of calls) switches to its far field: an octree whose
 /// cells interpolate the part of the sum due to centres away from them, built once and shared by
-/// copies (see `Variational_implicit_3::Evaluation_options` for when; 5-7x faster calls at
-/// 6,000-18,000 centres, and the cost of a call no longer grows with the centres). Gradients, and
+/// copies (see `Variational_implicit_3::Evaluation_options` for when; calls 3-5x faster at
+/// 6,000-18,000 centres, 17x at 50,000, and their cost hardly grows with the centres). Gradients, and
 /// `exact_value()` and `exact_value_and_gradient()`, always sum directly.
 /// A single-point call on a function of 12,000 centres or more sums the two halves of its centres
 /// on two cores when the machine has them and TBB's parallelism limit allows two threads (the

@@ -19,12 +19,12 @@ namespace Variational_implicit_3 {
 /// Chebyshev polynomials) the part of the sum due to the centres outside the cell's neighbourhood;
 /// a call adds the centres of its cell's neighbourhood directly. The estimated interpolation errors
 /// stay within `error_bound()` (a fraction of the bounding-box diagonal). Building it costs about as
-/// much as 500,000 to 1,000,000 direct evaluations (1.2 s at 6,500 centres, 5-6 s at 16,000 on two
-/// cores, 40-60 MB), and a call then costs 0.4-0.9 us whatever the number of centres. So a function
-/// of at least `far_field_min_centers()` centres counts its calls and builds the far field at the
-/// `far_field_after()`-th, about the build's own cost: a short use never pays for it, a long one
-/// (meshing: millions of calls) pays at most once more. `force_far_field()` builds it at the first
-/// call. Gradients always sum directly.
+/// much as 0.7 to 1.8 million direct evaluations (2 s at 6,500 centres, 7 s at 16,000, 90 s at
+/// 200,000 on two cores; 30-550 MB), and a call then costs 0.7-1.6 us whatever the number of
+/// centres. So a function of at least `far_field_min_centers()` centres counts its calls and builds
+/// the far field at the `far_field_after()`-th, about the build's own cost: a short use never pays
+/// for it, a long one (meshing: millions of calls) pays at most once more. `force_far_field()`
+/// builds it at the first call. Gradients always sum directly.
 class Evaluation_options
 {
 public:
