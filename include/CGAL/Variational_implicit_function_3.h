@@ -250,22 +250,24 @@ private:
       if(!eligible()) return false;
       if(!options.force_far_field() && evaluations.fetch_add(1, std::memory_order_relaxed) + 1 < options.far_field_after())
         return false;
-      std::call_once(tree_once, [this] {
-        Tree::Options o;
-        o.error_bound = options.error_bound();
-        o.leaf_degree = options.order();
-        // The meshers ask within the bounding sphere (normalized coordinates here).
-        const auto& b = model.bounding_sphere;
-        std::array<double, 3> lo, hi;
-        for(int a = 0; a < 3; ++a) {
-          const double c = (b[a] - model.origin[a]) / model.scale, r = b[3] / model.scale;
-          lo[a] = c - r;
-          hi[a] = c + r;
-        }
-        tree_.reset(new Tree(view(), lo, hi, o));
-        tree_built.store(true, std::memory_order_release);
-      });
+      std::call_once(tree_once, [this] { Variational_implicit_3::internal::run_isolated([this] { build_tree(); }); });
       return true;
+    }
+    void build_tree() const
+    {
+      Tree::Options o;
+      o.error_bound = options.error_bound();
+      o.leaf_degree = options.order();
+      // The meshers ask within the bounding sphere (normalized coordinates here).
+      const auto& b = model.bounding_sphere;
+      std::array<double, 3> lo, hi;
+      for(int a = 0; a < 3; ++a) {
+        const double c = (b[a] - model.origin[a]) / model.scale, r = b[3] / model.scale;
+        lo[a] = c - r;
+        hi[a] = c + r;
+      }
+      tree_.reset(new Tree(view(), lo, hi, o));
+      tree_built.store(true, std::memory_order_release);
     }
     std::array<double, 3> normalize(const Point_3& p) const
     {

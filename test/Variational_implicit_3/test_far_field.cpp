@@ -331,3 +331,20 @@ TEST(FarFieldFunctor, ConcurrentFirstCallsBuildOneFarFieldAndAgree)
   for(std::size_t i = 0; i < pts.size(); ++i)
     for(int t = 0; t < 4; ++t) EXPECT_EQ(out[t][i], f(pts[i]));
 }
+
+TEST(FarFieldFunctor, BatchEvaluationThatCrossesTheSwitchBuildsOnceAndAgrees)
+{
+  // The build starts inside a parallel loop over points, with other points waiting for it.
+  const Function f = fitted_sphere(VI::Evaluation_options().far_field_min_centers(0).far_field_after(300));
+  std::vector<K::Point_3> pts;
+  std::mt19937 rng(12);
+  std::uniform_real_distribution<double> u(-1.5, 1.5);
+  for(int i = 0; i < 5000; ++i) pts.emplace_back(3 + u(rng), -1 + u(rng), 2 + u(rng));
+  const std::vector<double> batch = f.evaluate(pts);
+  EXPECT_TRUE(f.uses_far_field());
+  const double tol = 1e-7 * f.model().scale * 1.0001 + 1e-12 * f.model().scale;
+  for(std::size_t i = 0; i < pts.size(); ++i) {
+    EXPECT_NEAR(batch[i], f.exact_value(pts[i]), tol);
+    EXPECT_EQ(f.evaluate(std::vector<K::Point_3>{pts[i]})[0], f(pts[i]));  // after the switch: one path
+  }
+}

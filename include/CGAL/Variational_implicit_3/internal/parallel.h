@@ -15,6 +15,7 @@
 #ifdef CGAL_LINKED_WITH_TBB
 #  include <tbb/blocked_range.h>
 #  include <tbb/parallel_for.h>
+#  include <tbb/task_arena.h>
 #endif
 
 namespace CGAL {
@@ -50,6 +51,19 @@ void parallel_for_ranges(std::size_t n, std::size_t grain, const Body& body)
   (void)grain;
 #endif
   if(n > 0) body(std::size_t(0), n);
+}
+
+/// Runs `f()` so that the parallel loops inside it never take up tasks of an enclosing loop while
+/// they wait: a thread that holds a lock or a once_flag in `f` (the far field's build, started by
+/// one point of a batch evaluation) must not start a task that needs it again.
+template <class F>
+void run_isolated(const F& f)
+{
+#ifdef CGAL_LINKED_WITH_TBB
+  tbb::this_task_arena::isolate(f);
+#else
+  f();
+#endif
 }
 
 } // namespace internal
