@@ -238,9 +238,13 @@ private:
     {
       return {model.cx.data(), model.cy.data(), model.cz.data(), model.weights.data(), model.size()};
     }
+    // Above this many centres the far field would take 1.5 GB or more (2.7-5 KB a centre measured):
+    // such functions sum directly rather than risk the machine's memory at some call of a mesher.
+    static constexpr std::size_t far_field_max_centers = 500000;
     bool eligible() const
     {
-      return options.error_bound() > 0 && model.size() > 0 && model.size() >= options.far_field_min_centers();
+      return options.error_bound() > 0 && model.size() > 0 && model.size() >= options.far_field_min_centers() &&
+             model.size() <= far_field_max_centers;
     }
     // Counts the calls until the far field pays for itself, then builds it (once, thread-safe: other
     // callers wait for it) and uses it from then on.

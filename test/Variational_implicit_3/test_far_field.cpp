@@ -310,6 +310,20 @@ TEST(FarFieldFunctor, SmallModelsAndZeroBoundSumDirectly)
   }
   EXPECT_FALSE(d.uses_far_field());
   EXPECT_FALSE(z.uses_far_field());
+  // Above 500,000 centres the far field's memory (1.5 GB or more) is not risked.
+  VI::Cubic_rbf_model huge = d.model();
+  while(huge.size() <= 500000) {
+    const std::size_t n = huge.size();
+    for(std::size_t i = 0; i < n && huge.size() <= 500000; ++i) {
+      huge.cx.push_back(huge.cx[i] + 1e-3 * double(huge.size() / n));
+      huge.cy.push_back(huge.cy[i]);
+      huge.cz.push_back(huge.cz[i]);
+      huge.weights.push_back(0.0);
+    }
+  }
+  const Function h(huge, VI::Evaluation_options().far_field_min_centers(0).force_far_field(true));
+  EXPECT_FALSE(h.uses_far_field());
+  EXPECT_EQ(h(p), h.exact_value(p));
   EXPECT_THROW(fitted_sphere(VI::Evaluation_options().error_bound(-1)), VI::Invalid_input_error);
 }
 

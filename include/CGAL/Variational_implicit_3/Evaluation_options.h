@@ -24,7 +24,8 @@ namespace Variational_implicit_3 {
 /// centres. So a function of at least `far_field_min_centers()` centres counts its calls and builds
 /// the far field at the `far_field_after()`-th, about the build's own cost: a short use never pays
 /// for it, a long one (meshing: millions of calls) pays at most once more. `force_far_field()`
-/// builds it at the first call. Gradients always sum directly.
+/// builds it at the first call. Gradients always sum directly. Functions of more than 500,000
+/// centres always sum directly (their far field would take 1.5 GB or more).
 class Evaluation_options
 {
 public:
