@@ -8,22 +8,25 @@
 // ~ 1e8 for an O(1) sum), so an expansion about a cluster of *centres* (a multipole, a treecode)
 // carries the cluster's large field and needs 1e-9...1e-12 relative accuracy, while the far field
 // seen from a cell of *query points* near the surface is the total minus the cell's own
-// neighbourhood, 1 to 100 in size. A tensor Chebyshev interpolant of degree 8 reaches 1e-9 of the
+// neighbourhood, 1 to 100 in size. A tensor Chebyshev interpolant of degree 8 reaches 2-5e-9 of the
 // diagonal on cells of 1/64 of the domain (measured on fitted fandisk, 15,109 centres), where a
-// treecode at 1e-7 accepts no cluster at all. An evaluation is then a leaf lookup, a 9x9x9
-// Chebyshev sum and a direct SIMD sum over the leaf's neighbourhood (tens of centres), whatever N.
+// treecode at 1e-7 accepts no cluster at all. A call is then a leaf lookup, a Chebyshev sum over
+// the leaf's coefficients and a direct SIMD sum over the leaf's neighbourhood (at most
+// `leaf_centres`), whatever N.
 //
 // Building, top down: a child's far field at its Chebyshev nodes is its parent's interpolant there
-// (exact for a polynomial of the same degree) plus the centres in the parent's neighbourhood but
-// not in the child's, summed directly. Each interpolant's error is estimated from the size of its
-// highest Chebyshev degree; the estimates add up along the path from the root. Large cells carry
-// large far fields and get high degrees (up to 16), small ones low: a child starts two degrees below
-// its parent and goes up until its own estimate is within an eighth of the bound. A cell whose
-// accumulated estimate would still exceed the bound recomputes its far field from all its far
-// centres; a leaf that still exceeds it (centres too dense to separate at the deepest level) sums
-// everything directly. Leaves keep only the degrees they need. This is the downward pass of a kernel-independent fast multipole method (Fong and
-// Darve's black-box FMM interpolates the same way) without the upward pass: the sources are few
-// enough per cell to be summed directly at the nodes.
+// plus the centres in the parent's neighbourhood but not in the child's, summed directly. Each
+// interpolant's error is estimated by the |coefficients| of its highest degree; the estimates add
+// up along the path from the root. Large cells carry large far fields and get high degrees (up to
+// 16), small ones low: the first child starts two degrees below its parent, its siblings where it
+// ended, and each goes up until its own estimate is within an eighth of the bound. A cell whose
+// accumulated estimate still exceeds the bound recomputes its far field from all its far centres;
+// a leaf that still exceeds it (centres too dense to separate at the deepest level) sums everything
+// directly. Leaves keep only the degrees they need. This is the downward pass of a
+// kernel-independent fast multipole method (Fong and Darve's black-box FMM interpolates the same
+// way) without its upward pass, whose compressed sources would bring the cancellation back: each
+// centre is summed directly at the nodes of the cells around it, level by level, so a build costs
+// about as much as a million direct evaluations.
 
 #ifndef CGAL_VARIATIONAL_IMPLICIT_3_INTERNAL_CHEBYSHEV_FAR_FIELD_H
 #define CGAL_VARIATIONAL_IMPLICIT_3_INTERNAL_CHEBYSHEV_FAR_FIELD_H
