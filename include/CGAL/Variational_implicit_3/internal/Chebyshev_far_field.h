@@ -58,7 +58,6 @@ public:
     int leaf_degree = 6;            ///< the lowest degree a cell starts from (2..16)
     std::size_t leaf_centres = 128; ///< cells whose neighbourhood has at most this many centres are leaves
     int max_depth = 10;             ///< the deepest level of the octree (cells of 1/1024 of the domain)
-    double margin = 1;              ///< a cell's neighbourhood: the cell grown by this many widths on every side
   };
 
   /// Builds the octree over a cube holding the centres of `c` (copied) and the box [qlo, qhi] of
@@ -84,7 +83,6 @@ public:
     build(0, lo_, size_, 0, all, Cell{1, std::vector<double>(8, 0.0), 0.0});
   }
 
-  std::size_t size() const { return x_.size(); }
   std::size_t number_of_cells() const { return nodes_.size(); }
   std::size_t number_of_leaves() const { return leaves_.size(); }
   /// Leaves that sum every centre directly (their far field could not be brought within the bound).
@@ -294,14 +292,14 @@ private:
     });
   }
 
-  // Splits `from` into the centres inside the cell lo + [0, s]^3 grown by margin * s, and the others.
+  // Splits `from` into the centres of the cell's neighbourhood (lo + [0, s]^3 grown by s on every
+  // side) and the others.
   void split_near(const std::array<double, 3>& lo, double s, const std::vector<std::uint32_t>& from,
                   std::vector<std::uint32_t>& near, std::vector<std::uint32_t>* far) const
   {
-    const double m = options_.margin * s;
     for(std::uint32_t i : from) {
-      const bool inside = x_[i] >= lo[0] - m && x_[i] <= lo[0] + s + m && y_[i] >= lo[1] - m &&
-                          y_[i] <= lo[1] + s + m && z_[i] >= lo[2] - m && z_[i] <= lo[2] + s + m;
+      const bool inside = x_[i] >= lo[0] - s && x_[i] <= lo[0] + 2 * s && y_[i] >= lo[1] - s &&
+                          y_[i] <= lo[1] + 2 * s && z_[i] >= lo[2] - s && z_[i] <= lo[2] + 2 * s;
       if(inside) near.push_back(i);
       else if(far != nullptr) far->push_back(i);
     }
