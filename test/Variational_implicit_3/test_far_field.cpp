@@ -10,7 +10,12 @@
 
 #include <gtest/gtest.h>
 
+#ifdef CGAL_LINKED_WITH_TBB
+#  include <tbb/global_control.h>
+#endif
+
 #include <cmath>
+#include <memory>
 #include <random>
 #include <thread>
 #include <vector>
@@ -178,6 +183,34 @@ TEST(FarField, FittedLikeModelsWithLargeCancellingWeightsStayWithinTheBound)
   ASSERT_GT(c.abs_weight_sum(), 1e5);
   for(int degree : {4, 6})
     for(double bound : {1e-2, 1e-4, 1e-7}) expect_within_bound(c, bound, degree);
+}
+
+TEST(FarField, TheTreeIsTheSameWhateverTheNumberOfThreads)
+{
+  // Subtrees are built in parallel into parts of their own, then put together in a fixed order:
+  // the cells, the degrees and so every value must be the same bits on one thread and on all.
+  const Centres c = fitted_like(6000, 7);
+  const Chebyshev_far_field::Options o = options(1e-7, 6, 32);
+  std::unique_ptr<Chebyshev_far_field> one;
+  {
+#ifdef CGAL_LINKED_WITH_TBB
+    const tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 1);
+#endif
+    one.reset(new Chebyshev_far_field(c.view(), {{-1, -1, -1}}, {{1, 1, 1}}, o));
+  }
+  const Chebyshev_far_field all = far_field(c, o);
+  ASSERT_GT(all.number_of_leaves(), 1000u);  // deep enough that many subtrees are built apart
+  EXPECT_EQ(one->number_of_cells(), all.number_of_cells());
+  EXPECT_EQ(one->number_of_leaves(), all.number_of_leaves());
+  EXPECT_EQ(one->memory(), all.memory());
+  std::size_t interpolated = 0;
+  for(const auto& p : queries(c, 8)) {
+    ASSERT_EQ(one->value(p[0], p[1], p[2]), all.value(p[0], p[1], p[2])) << p[0] << " " << p[1] << " " << p[2];
+    interpolated += all.interpolates(p[0], p[1], p[2]);
+  }
+  EXPECT_GT(interpolated, 0u);
+  const Errors e = measure(c, all, queries(c, 9));
+  EXPECT_LE(e.value, o.error_bound);
 }
 
 TEST(FarField, BoundsTooTightToInterpolateFallBackToDirectSums)

@@ -31,6 +31,7 @@
 #ifndef CGAL_VARIATIONAL_IMPLICIT_3_INTERNAL_CHEBYSHEV_FAR_FIELD_H
 #define CGAL_VARIATIONAL_IMPLICIT_3_INTERNAL_CHEBYSHEV_FAR_FIELD_H
 
+#include <CGAL/Variational_implicit_3/internal/chebyshev_contraction.h>
 #include <CGAL/Variational_implicit_3/internal/cubic_kernel_sum.h>
 #include <CGAL/Variational_implicit_3/internal/parallel.h>
 
@@ -48,7 +49,7 @@ namespace internal {
 class Chebyshev_far_field
 {
 public:
-  static constexpr int max_degree = 16;
+  static constexpr int max_degree = chebyshev_contraction_max_terms - 1;
 
   /// Options of the evaluator.
   struct Options
@@ -79,9 +80,28 @@ public:
     for(int p = 1; p <= max_degree; ++p) to_coefficients_[p] = dct_matrix(p);
     std::vector<std::uint32_t> all(c.n);
     for(std::size_t i = 0; i < c.n; ++i) all[i] = std::uint32_t(i);
-    nodes_.push_back(Node{});
-    build(0, lo_, size_, 0, all, Cell{1, std::vector<double>(8, 0.0), 0.0});
+    // The coarse levels one cell after the other (their direct sums are long and run in parallel
+    // over the nodes), then the subtrees below them in parallel, each into a part of its own.
+    std::vector<Part> parts(1);
+    std::vector<Subtree> subtrees;
+    parts[0].nodes.push_back(Node{});
+    build(parts[0], 0, lo_, size_, 0, all, Cell{1, std::vector<double>(8, 0.0), 0.0}, &subtrees);
+    parts.resize(1 + subtrees.size());
+    parallel_for_ranges(subtrees.size(), 1, [&](std::size_t b, std::size_t e) {
+      for(std::size_t i = b; i < e; ++i) {
+        Subtree& t = subtrees[i];
+        parts[i + 1].nodes.push_back(Node{});
+        build(parts[i + 1], 0, t.lo, t.size, t.depth, t.near, t.field, nullptr);
+        t.near = std::vector<std::uint32_t>();
+        t.field.c = std::vector<double>();
+      }
+    });
+    assemble(parts, subtrees);
   }
+
+  // The leaves point into the evaluator's own arrays.
+  Chebyshev_far_field(const Chebyshev_far_field&) = delete;
+  Chebyshev_far_field& operator=(const Chebyshev_far_field&) = delete;
 
   std::size_t number_of_cells() const { return nodes_.size(); }
   std::size_t number_of_leaves() const { return leaves_.size(); }
@@ -94,8 +114,9 @@ public:
   /// Bytes held (centres, coefficients, neighbourhoods, the tree).
   std::size_t memory() const
   {
-    return 8 * (4 * x_.size() + coefficients_.size() + 4 * near_x_.size()) + sizeof(Node) * nodes_.size() +
-           sizeof(Leaf) * leaves_.size();
+    std::size_t doubles = 4 * x_.size();
+    for(const Leaf_arrays& a : arrays_) doubles += a.coefficients.size() + 4 * a.near_x.size();
+    return 8 * doubles + sizeof(Node) * nodes_.size() + sizeof(Leaf) * leaves_.size();
   }
 
   /// True if p lies in a cell that interpolates (not outside the octree, not a leaf summing directly).
@@ -113,7 +134,8 @@ public:
     std::array<double, max_degree + 1> T[3];
     const double q[3] = {px, py, pz};
     for(int a = 0; a < 3; ++a) chebyshev(L->degree, local(q[a], *L, a), T[a].data());
-    return contract(*L, T[0].data(), T[1].data(), T[2].data()) + cubic_sum(near(*L), px, py, pz);
+    return chebyshev_contraction(L->degree + 1, L->c, T[0].data(), T[1].data(), T[2].data()) +
+           cubic_sum(L->near, px, py, pz);
   }
 
 private:
@@ -128,8 +150,26 @@ private:
     double size;
     int degree;
     bool direct;
-    std::size_t coefficients;          // offset in coefficients_ of (degree + 1)^3 numbers
-    std::size_t near_begin, near_end;  // the neighbourhood, copied into near_x_ ... (contiguous for SIMD)
+    const double* c;          // (degree + 1)^3 coefficients
+    Cubic_centers_view near;  // the neighbourhood, copied (contiguous for SIMD)
+    // Where c and near are in the arrays of the part that built the leaf; the pointers are set
+    // once every part is complete.
+    std::size_t part, c_offset, near_begin, near_end;
+  };
+  // The arrays the leaves of one part point into.
+  struct Leaf_arrays
+  {
+    std::vector<double> coefficients, near_x, near_y, near_z, near_w;
+  };
+  // What building a subtree produces: its cells (indices local to the part, its root first), its
+  // leaves and their arrays, and its counts.
+  struct Part
+  {
+    std::vector<Node> nodes;
+    std::vector<Leaf> leaves;
+    Leaf_arrays arrays;
+    std::size_t direct_leaves = 0, fresh_starts = 0;
+    double largest_estimate = 0;
   };
   // A cell's far field during the build: Chebyshev coefficients c[i][j][k], i, j, k <= degree.
   struct Cell
@@ -139,13 +179,18 @@ private:
     double error;  // the estimates summed along the path from the root
   };
   typedef std::vector<double> Matrix;  // row-major
+  // A cell left by the coarse levels' build for the parallel phase, with what its build needs.
+  struct Subtree
+  {
+    std::int32_t node;
+    std::array<double, 3> lo;
+    double size;
+    int depth;
+    std::vector<std::uint32_t> near;
+    Cell field;
+  };
 
   Cubic_centers_view all() const { return {x_.data(), y_.data(), z_.data(), w_.data(), x_.size()}; }
-  Cubic_centers_view near(const Leaf& L) const
-  {
-    return Cubic_centers_view{near_x_.data(), near_y_.data(), near_z_.data(), near_w_.data(), near_x_.size()}.range(
-        L.near_begin, L.near_end);
-  }
 
   static double local(double x, const Leaf& L, int a)
   {
@@ -176,27 +221,6 @@ private:
     T[0] = 1;
     if(p >= 1) T[1] = t;
     for(int k = 1; k < p; ++k) T[k + 1] = 2 * t * T[k] - T[k - 1];
-  }
-
-  // sum_ijk c_ijk A_i B_j C_k over the leaf's coefficients, the slowest index first (long inner loop).
-  double contract(const Leaf& L, const double* A, const double* B, const double* C) const
-  {
-    const int n = L.degree + 1, nn = n * n;
-    const double* c = &coefficients_[L.coefficients];
-    double g[(max_degree + 1) * (max_degree + 1)];
-    for(int jk = 0; jk < nn; ++jk) g[jk] = A[0] * c[jk];
-    for(int i = 1; i < n; ++i) {
-      const double a = A[i];
-      const double* ci = c + std::size_t(i) * nn;
-      for(int jk = 0; jk < nn; ++jk) g[jk] += a * ci[jk];
-    }
-    double v = 0;
-    for(int j = 0; j < n; ++j) {
-      double h = 0;
-      for(int k = 0; k < n; ++k) h += g[j * n + k] * C[k];
-      v += B[j] * h;
-    }
-    return v;
   }
 
   static double node(int p, int i) { return std::cos(M_PI * double(i) / p); }
@@ -335,15 +359,17 @@ private:
     return c;
   }
 
-  // Cell `k` (lo + [0, s]^3 at `depth`) with its neighbourhood `near` and far field `field`.
-  void build(std::int32_t k, const std::array<double, 3>& lo, double s, int depth,
-             const std::vector<std::uint32_t>& near, const Cell& field)
+  // Cell `k` of `out` (lo + [0, s]^3 at `depth`) with its neighbourhood `near` and far field `field`.
+  // With `subtrees`, children whose neighbourhoods are small enough for one task are left there
+  // (their nodes allocated, not built).
+  void build(Part& out, std::int32_t k, const std::array<double, 3>& lo, double s, int depth,
+             const std::vector<std::uint32_t>& near, const Cell& field, std::vector<Subtree>* subtrees) const
   {
     const double bound = options_.error_bound;
     if(near.size() > options_.leaf_centres && depth < options_.max_depth) {
-      const std::int32_t first = std::int32_t(nodes_.size());
-      nodes_[k].child = first;
-      nodes_.resize(nodes_.size() + 8);
+      const std::int32_t first = std::int32_t(out.nodes.size());
+      out.nodes[k].child = first;
+      out.nodes.resize(out.nodes.size() + 8);
       const double h = s / 2;
       int p = std::max(options_.leaf_degree, field.degree - 2);
       for(int octant = 0; octant < 8; ++octant) {
@@ -359,10 +385,13 @@ private:
           c = child_field(field, octant, clo, h, p, added);
         }
         if(c.error > bound) {  // too much inherited: start afresh from every far centre
-          ++fresh_starts_;
+          ++out.fresh_starts;
           c = fresh_field(clo, h, p);
         }
-        build(first + octant, clo, h, depth + 1, cnear, c);
+        if(subtrees != nullptr && cnear.size() <= subtree_centres * options_.leaf_centres)
+          subtrees->push_back(Subtree{first + octant, clo, h, depth + 1, std::move(cnear), std::move(c)});
+        else
+          build(out, first + octant, clo, h, depth + 1, cnear, c, subtrees);
       }
       return;
     }
@@ -371,8 +400,8 @@ private:
     L.size = s;
     L.direct = field.error > bound;
     L.degree = 0;
-    L.coefficients = coefficients_.size();
-    L.near_begin = near_x_.size();
+    L.c_offset = out.arrays.coefficients.size();
+    L.near_begin = out.arrays.near_x.size();
     if(!L.direct) {
       // Keep the degrees that matter: drop the highest while what they hold stays within the bound.
       int q = field.degree;
@@ -382,18 +411,58 @@ private:
       const int n = field.degree + 1;
       for(int i = 0; i <= q; ++i)
         for(int j = 0; j <= q; ++j)
-          for(int kk = 0; kk <= q; ++kk) coefficients_.push_back(field.c[(std::size_t(i) * n + j) * n + kk]);
+          for(int kk = 0; kk <= q; ++kk) out.arrays.coefficients.push_back(field.c[(std::size_t(i) * n + j) * n + kk]);
+      Leaf_arrays& a = out.arrays;
       for(std::uint32_t i : near) {
-        near_x_.push_back(x_[i]); near_y_.push_back(y_[i]); near_z_.push_back(z_[i]); near_w_.push_back(w_[i]);
+        a.near_x.push_back(x_[i]); a.near_y.push_back(y_[i]); a.near_z.push_back(z_[i]); a.near_w.push_back(w_[i]);
       }
-      largest_estimate_ = std::max(largest_estimate_, error);
+      out.largest_estimate = std::max(out.largest_estimate, error);
     } else {
-      ++direct_leaves_;
+      ++out.direct_leaves;
     }
-    L.near_end = near_x_.size();
-    nodes_[k].leaf = std::int32_t(leaves_.size());
-    leaves_.push_back(L);
+    L.near_end = out.arrays.near_x.size();
+    out.nodes[k].leaf = std::int32_t(out.leaves.size());
+    out.leaves.push_back(L);
   }
+
+  // Puts the parts together: the subtrees' cells after the coarse levels', their leaves after
+  // theirs, in the order the subtrees were left (so the tree is the same whatever the threads).
+  void assemble(std::vector<Part>& parts, const std::vector<Subtree>& subtrees)
+  {
+    nodes_ = std::move(parts[0].nodes);
+    for(std::size_t i = 0; i < parts.size(); ++i) {
+      Part& part = parts[i];
+      if(i > 0) {
+        const std::int32_t base = std::int32_t(nodes_.size()) - 1, leaf_base = std::int32_t(leaves_.size());
+        auto placed = [&](Node n) {  // a part's cell j >= 1 goes to base + j, its root to its node
+          if(n.child >= 0) n.child += base;
+          if(n.leaf >= 0) n.leaf += leaf_base;
+          return n;
+        };
+        nodes_[subtrees[i - 1].node] = placed(part.nodes[0]);
+        for(std::size_t j = 1; j < part.nodes.size(); ++j) nodes_.push_back(placed(part.nodes[j]));
+      }
+      for(Leaf& L : part.leaves) {
+        L.part = i;
+        leaves_.push_back(L);
+      }
+      arrays_.push_back(std::move(part.arrays));
+      direct_leaves_ += part.direct_leaves;
+      fresh_starts_ += part.fresh_starts;
+      largest_estimate_ = std::max(largest_estimate_, part.largest_estimate);
+      part = Part();
+    }
+    for(Leaf& L : leaves_) {
+      const Leaf_arrays& a = arrays_[L.part];
+      L.c = a.coefficients.data() + L.c_offset;
+      L.near = Cubic_centers_view{a.near_x.data(), a.near_y.data(), a.near_z.data(), a.near_w.data(), a.near_x.size()}
+                   .range(L.near_begin, L.near_end);
+    }
+  }
+
+  // Subtrees whose root's neighbourhood holds at most this many leaves' worth of centres are
+  // built as tasks of their own.
+  static constexpr std::size_t subtree_centres = 16;
 
   Options options_;
   std::array<double, 3> lo_;
@@ -402,8 +471,7 @@ private:
   std::array<Matrix, max_degree + 1> to_coefficients_;
   std::vector<Node> nodes_;
   std::vector<Leaf> leaves_;
-  std::vector<double> coefficients_;
-  std::vector<double> near_x_, near_y_, near_z_, near_w_;
+  std::vector<Leaf_arrays> arrays_;  // one per part; the leaves point into them
   std::size_t direct_leaves_ = 0, fresh_starts_ = 0;
   double largest_estimate_ = 0;
 };
