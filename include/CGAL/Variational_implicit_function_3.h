@@ -238,7 +238,7 @@ private:
     {
       return {model.cx.data(), model.cy.data(), model.cz.data(), model.weights.data(), model.size()};
     }
-    // Above this many centres the far field would take 1.5 GB or more (2.7-5 KB a centre measured):
+    // Above this many centres the far field would take 1 GB or more (2.1-2.8 KB a centre measured):
     // such functions sum directly rather than risk the machine's memory at some call of a mesher.
     static constexpr std::size_t far_field_max_centers = 500000;
     bool eligible() const

@@ -19,13 +19,13 @@ namespace Variational_implicit_3 {
 /// Chebyshev polynomials) the part of the sum due to the centres outside the cell's neighbourhood;
 /// a call adds the centres of its cell's neighbourhood directly. The estimated interpolation errors
 /// stay within `error_bound()` (a fraction of the bounding-box diagonal). Building it costs about as
-/// much as 0.7 to 1.8 million direct evaluations (2 s at 6,500 centres, 7 s at 16,000, 90 s at
-/// 200,000 on two cores; 30-550 MB), and a call then costs 0.7-1.6 us whatever the number of
-/// centres. So a function of at least `far_field_min_centers()` centres counts its calls and builds
+/// much as 0.35 to 0.9 million direct evaluations (1.4 s at 6,500 centres, 4.3 s at 15,000, 13 s
+/// at 50,000 on two cores; 2-3 KB a centre), and a call then costs 0.6-1.6 us whatever the number
+/// of centres. So a function of at least `far_field_min_centers()` centres counts its calls and builds
 /// the far field at the `far_field_after()`-th, about the build's own cost: a short use never pays
 /// for it, a long one (meshing: millions of calls) pays at most once more. `force_far_field()`
 /// builds it at the first call. Gradients always sum directly. Functions of more than 500,000
-/// centres always sum directly (their far field would take 1.5 GB or more).
+/// centres always sum directly (their far field would take 1 GB or more).
 class Evaluation_options
 {
 public:

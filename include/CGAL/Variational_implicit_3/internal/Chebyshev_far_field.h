@@ -22,7 +22,11 @@
 // ended, and each goes up until its own estimate is within an eighth of the bound. A cell whose
 // accumulated estimate still exceeds the bound recomputes its far field from all its far centres;
 // a leaf that still exceeds it (centres too dense to separate at the deepest level) sums everything
-// directly. Leaves keep only the degrees they need. This is the downward pass of a
+// directly. Leaves keep only the degrees they need. The coarse levels are built one cell after
+// the other (their sums are long and run in parallel over the nodes); below them, each cell whose
+// neighbourhood holds at most 16 leaves' worth of centres roots a subtree built as a task of its
+// own, into arrays of its own, and the subtrees are put together in the order they were left, so
+// the tree is the same on any number of threads. This is the downward pass of a
 // kernel-independent fast multipole method (Fong and Darve's black-box FMM interpolates the same
 // way) without its upward pass, whose compressed sources would bring the cancellation back: each
 // centre is summed directly at the nodes of the cells around it, level by level, so a build costs
@@ -57,7 +61,7 @@ public:
     double error_bound = 1e-7;      ///< the target on |error| of values (the interpolant's gradient is
                                     ///< worse by about degree^2 / cell width: gradients sum directly)
     int leaf_degree = 6;            ///< the lowest degree a cell starts from (2..16)
-    std::size_t leaf_centres = 128; ///< cells whose neighbourhood has at most this many centres are leaves
+    std::size_t leaf_centres = 512; ///< cells whose neighbourhood has at most this many centres are leaves
     int max_depth = 10;             ///< the deepest level of the octree (cells of 1/1024 of the domain)
   };
 
