@@ -3,7 +3,7 @@
 //
 // The value of a tensor Chebyshev series at a point, sum_ijk c_ijk A_i B_j C_k, given the
 // polynomials' values A, B, C in the three coordinates: the far field's share of every call (a few
-// hundred to a thousand coefficients, against at most 128 centres summed directly).
+// hundred to a thousand coefficients, besides the few hundred centres of the leaf summed directly).
 //
 // Why per-processor versions: the project builds for the baseline x86-64 (SSE2: two doubles at a
 // time), and this loop, unlike the kernel sums, needs no intrinsics to vectorize (both passes run
