@@ -23,6 +23,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdint>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
@@ -133,6 +134,23 @@ std::vector<std::array<double, 3>> queries(const Model& m, std::size_t count, un
   return q;
 }
 
+// The same points along a Morton (Z-order) curve over the query box: consecutive calls land in
+// neighbouring cells, as a mesher's do, so the cells' coefficients are reused from the cache.
+std::vector<std::array<double, 3>> in_morton_order(std::vector<std::array<double, 3>> q)
+{
+  auto key = [](const std::array<double, 3>& p) {
+    std::uint64_t k = 0;
+    for(int a = 0; a < 3; ++a) {
+      const double t = std::min(1.0, std::max(0.0, (p[a] + 0.6) / 1.2));
+      const std::uint64_t c = std::uint64_t(t * 1023);
+      for(int b = 0; b < 10; ++b) k |= ((c >> b) & 1u) << (3 * b + a);
+    }
+    return k;
+  };
+  std::sort(q.begin(), q.end(), [&](const auto& a, const auto& b) { return key(a) < key(b); });
+  return q;
+}
+
 double seconds_of(const std::function<void()>& f)
 {
   const auto t = std::chrono::steady_clock::now();
@@ -161,15 +179,18 @@ void run(const std::string& name, const Model& m, const Chebyshev_far_field::Opt
               name.c_str(), tree->number_of_cells(), tree->number_of_leaves(), tree->number_of_direct_leaves(),
               tree->number_of_fresh_starts(), tree->memory() / 1e6, tree->largest_estimate());
   // Throughput, single-point calls, one thread; direct and far field alternate per repetition.
-  std::vector<double> td, tt;
+  // Far field also in Morton order (direct summation's cost does not depend on the order).
+  const auto qz = in_morton_order(q);
+  std::vector<double> td, tt, tz;
   volatile double sink = 0;
   for(int r = 0; r < repeat; ++r) {
     td.push_back(seconds_of([&] { for(const auto& p : q) sink = sink + k.sum(v, p[0], p[1], p[2]); }) / q.size());
     tt.push_back(seconds_of([&] { for(const auto& p : q) sink = sink + tree->value(p[0], p[1], p[2]); }) / q.size());
+    tz.push_back(seconds_of([&] { for(const auto& p : qz) sink = sink + tree->value(p[0], p[1], p[2]); }) / q.size());
   }
-  const double d = median(td), t = median(tt);
-  std::printf("%-22s %8zu %7.2f %10.0f %10.0f %7.1fx %9.0f %9.2e %9.2e\n", name.c_str(), m.w.size(), build, 1 / d,
-              1 / t, d / t, build / d, max_err, 2.2e-16 * wsum * 0.3);
+  const double d = median(td), t = median(tt), z = median(tz);
+  std::printf("%-22s %8zu %7.2f %10.0f %10.0f %7.1fx %10.0f %7.1fx %9.0f %9.2e %9.2e\n", name.c_str(), m.w.size(),
+              build, 1 / d, 1 / t, d / t, 1 / z, d / z, build / d, max_err, 2.2e-16 * wsum * 0.3);
   std::fflush(stdout);
   delete tree;
 }
@@ -195,8 +216,8 @@ int main(int argc, char** argv)
   std::printf("# lowest degree %d, leaf %zu, bound %g (normalized units = fraction of the diagonal), kernel %s, "
               "median of %d; build on all cores, evaluations on one thread\n",
               o.leaf_degree, o.leaf_centres, o.error_bound, VI::internal::cubic_kernels().name, repeat);
-  std::printf("%-22s %8s %7s %10s %10s %8s %9s %9s %9s\n", "model", "N", "build_s", "direct/s", "far/s", "speedup",
-              "break_even", "max_err", "floor");
+  std::printf("%-22s %8s %7s %10s %10s %8s %10s %8s %9s %9s %9s\n", "model", "N", "build_s", "direct/s", "far/s",
+              "speedup", "far_z/s", "speedup_z", "break_even", "max_err", "floor");
   for(std::size_t n : sizes) run("synthetic", synthetic(n, unsigned(n)), o, repeat);
   for(const std::string& f : vifs) {
     std::ifstream is(f);

@@ -392,7 +392,7 @@ private:
           ++out.fresh_starts;
           c = fresh_field(clo, h, p);
         }
-        if(subtrees != nullptr && cnear.size() <= subtree_centres * options_.leaf_centres)
+        if(subtrees != nullptr && cnear.size() <= subtree_leaves * options_.leaf_centres)
           subtrees->push_back(Subtree{first + octant, clo, h, depth + 1, std::move(cnear), std::move(c)});
         else
           build(out, first + octant, clo, h, depth + 1, cnear, c, subtrees);
@@ -466,7 +466,7 @@ private:
 
   // Subtrees whose root's neighbourhood holds at most this many leaves' worth of centres are
   // built as tasks of their own.
-  static constexpr std::size_t subtree_centres = 16;
+  static constexpr std::size_t subtree_leaves = 16;
 
   Options options_;
   std::array<double, 3> lo_;
