@@ -5,13 +5,14 @@
 // iterations, the interpolation residual (checked by direct summation), the largest difference of
 // the two functions, and the preconditioner's memory. See benchmark/README.md, section "Solver".
 //
-//   bench_solver MESH [--sizes 12000 50000 200000] [--dense-up-to N] [--warm]
+//   bench_solver MESH [--sizes 12000 50000 200000] [--dense-up-to N] [--warm] [--subdomain M] [--core K]
 //
 // Constraints as the fitting loop builds them, normalized to a unit diagonal: N points sampled
 // uniformly by area on the mesh, 80% on the surface (value 0) and 20% at +-0.4% of the diagonal
 // along the face normal (value +-0.004). The dense solver runs for sizes up to --dense-up-to
 // (default 16000: its factor is 8 N^2 bytes). --warm also times a warm start: 70% of the points
-// solved first, then the rest added (the fitting loop's pattern).
+// solved first, then the rest added (the fitting loop's pattern). --subdomain and --core set the
+// preconditioner's subdomain size (at every N) and core size.
 
 #include <CGAL/Variational_implicit_3/read_triangle_soup.h>
 #include <CGAL/Variational_implicit_3/internal/Dense_cubic_rbf_solver.h>
@@ -107,17 +108,21 @@ double value(const Solver& s, const Vec3& q)
 int main(int argc, char** argv)
 {
   if(argc < 2) {
-    std::fprintf(stderr, "usage: bench_solver MESH [--sizes N ...] [--dense-up-to N] [--warm]\n");
+    std::fprintf(stderr, "usage: bench_solver MESH [--sizes N ...] [--dense-up-to N] [--warm] [--subdomain M] [--core K]\n");
     return 1;
   }
   std::vector<std::size_t> sizes;
   std::size_t dense_up_to = 16000;
   bool warm = false;
+  VI::internal::Iterative_solver_parameters param;
   for(int i = 2; i < argc; ++i) {
     if(!std::strcmp(argv[i], "--sizes"))
       while(i + 1 < argc && argv[i + 1][0] != '-') sizes.push_back(std::size_t(std::atol(argv[++i])));
     else if(!std::strcmp(argv[i], "--dense-up-to") && i + 1 < argc) dense_up_to = std::size_t(std::atol(argv[++i]));
     else if(!std::strcmp(argv[i], "--warm")) warm = true;
+    else if(!std::strcmp(argv[i], "--subdomain") && i + 1 < argc)
+      param.subdomain_size = param.large_problem_subdomain_size = std::size_t(std::atol(argv[++i]));
+    else if(!std::strcmp(argv[i], "--core") && i + 1 < argc) param.core_size = std::size_t(std::atol(argv[++i]));
     else { std::fprintf(stderr, "bench_solver: unknown argument %s\n", argv[i]); return 1; }
   }
   if(sizes.empty()) sizes = {12000, 50000, 200000};
@@ -125,10 +130,11 @@ int main(int argc, char** argv)
 
   std::printf("%8s %10s %6s %10s %9s %10s %10s %7s %11s %8s\n", "N", "iter_s", "its", "residual", "precond_GB",
               "dense_s", "dense_res", "ratio", "max|df|", "warm_s");
+  std::printf("%8s %10s\n", "", "(setup_s + cg_s, refinement rounds, rounding floor at the worst constraint)");
   for(std::size_t n : sizes) {
     const Constraints c = sample(soup, n);
     auto t = std::chrono::steady_clock::now();
-    VI::internal::Iterative_cubic_rbf_solver it;
+    VI::internal::Iterative_cubic_rbf_solver it(param);
     it.add_constraints(c.points, c.values);
     it.solve();
     const double t_it = seconds_since(t);
@@ -154,7 +160,7 @@ int main(int argc, char** argv)
     }
     if(warm) {
       const std::size_t first = n * 7 / 10;
-      VI::internal::Iterative_cubic_rbf_solver w;
+      VI::internal::Iterative_cubic_rbf_solver w(param);
       w.add_constraints(std::vector<Vec3>(c.points.begin(), c.points.begin() + std::ptrdiff_t(first)),
                         std::vector<double>(c.values.begin(), c.values.begin() + std::ptrdiff_t(first)));
       w.solve();
@@ -165,8 +171,10 @@ int main(int argc, char** argv)
       t_warm = seconds_since(t);
     }
     std::printf("%8zu %10.2f %6zu %10.2e %9.2f %10.2f %10.2e %7.2f %11.2e %8.2f\n", n, t_it, it.statistics().iterations,
-                residual, VI::internal::Iterative_cubic_rbf_solver::bytes_for(n) / 1e9, t_dense, dense_res,
+                residual, VI::internal::Iterative_cubic_rbf_solver::bytes_for(n, param) / 1e9, t_dense, dense_res,
                 t_dense / t_it, df, t_warm);
+    std::printf("%8s %5.1f + %.1f, %zu, %.2e\n", "", it.statistics().seconds_preconditioner,
+                it.statistics().seconds_iterations, it.statistics().rounds, it.statistics().rounding_floor);
     std::fflush(stdout);
   }
   return 0;

@@ -6,6 +6,8 @@
 
 #include <CGAL/Variational_implicit_3/exceptions.h>
 #include <CGAL/Variational_implicit_3/internal/Cubic_rbf_solver.h>
+#include <CGAL/Variational_implicit_3/internal/Packed_symmetric_matrix.h>
+#include <CGAL/Variational_implicit_3/internal/symmetric_cubic_product.h>
 
 #include <gtest/gtest.h>
 
@@ -136,6 +138,59 @@ TEST(IterativeSolver, CoplanarSubdomains)
     h.push_back(q[0] * q[1] + 0.2 * std::cos(3 * q[2]));
   }
   expect_same_as_dense(p, h, -0.5, 0.5);
+}
+
+// The subdomain maps' packed storage multiplies as the dense symmetric matrix whose lower triangle
+// it keeps (the upper triangle of the input is ignored).
+TEST(IterativeSolver, PackedSymmetricMatrixMultipliesAsDense)
+{
+  std::mt19937 rng(4);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for(Eigen::Index n : {0, 1, 2, 7, 64, 131}) {
+    Eigen::MatrixXd m(n, n);
+    for(Eigen::Index i = 0; i < n; ++i)
+      for(Eigen::Index j = 0; j < n; ++j) m(i, j) = u(rng);
+    Eigen::VectorXd x(n), y;
+    for(Eigen::Index i = 0; i < n; ++i) x[i] = u(rng);
+    const VI::internal::Packed_symmetric_matrix packed(m);
+    packed.multiply(x, y);
+    const Eigen::VectorXd expected = m.selfadjointView<Eigen::Lower>() * x;
+    ASSERT_EQ(y.size(), n);
+    EXPECT_EQ(packed.bytes(), std::size_t(n * (n + 1) / 2) * sizeof(double));
+    for(Eigen::Index i = 0; i < n; ++i) EXPECT_NEAR(y[i], expected[i], 1e-12 * double(n)) << n << " " << i;
+  }
+}
+
+// The solver's product, each kernel value shared by its two symmetric entries, is the row-by-row
+// sum up to rounding, for sizes below, at and across the tile size and with vector tails; and the
+// same bits on any number of threads.
+TEST(IterativeSolver, SymmetricProductIsTheRowSum)
+{
+  std::mt19937 rng(8);
+  std::uniform_real_distribution<double> u(-0.5, 0.5);
+  for(std::size_t n : {1u, 7u, 256u, 257u, 1000u, 3001u}) {
+    std::vector<double> x(n), y(n), z(n), w(n), q(n);
+    for(std::size_t i = 0; i < n; ++i) {
+      x[i] = u(rng);
+      y[i] = u(rng);
+      z[i] = u(rng);
+      w[i] = u(rng);
+    }
+    const VI::internal::Cubic_centers_view c{x.data(), y.data(), z.data(), w.data(), n};
+    VI::internal::symmetric_cubic_product(c, q.data());
+    double scale = 0;
+    for(double wi : w) scale += std::abs(wi);  // times max |A_ij| = sqrt(3)^3 = 5.2 in the unit box
+    for(std::size_t i = 0; i < n; ++i)
+      ASSERT_NEAR(q[i], VI::internal::cubic_sum(c, x[i], y[i], z[i]), 1e-14 * 5.2 * scale) << n << " " << i;
+#ifdef CGAL_LINKED_WITH_TBB
+    std::vector<double> q1(n);
+    {
+      const tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 1);
+      VI::internal::symmetric_cubic_product(c, q1.data());
+    }
+    for(std::size_t i = 0; i < n; ++i) ASSERT_EQ(q[i], q1[i]) << n << " " << i;
+#endif
+  }
 }
 
 // Adding points and solving again starts from the old weights and keeps the old subdomains; the

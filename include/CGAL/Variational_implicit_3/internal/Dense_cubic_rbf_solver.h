@@ -155,14 +155,13 @@ typedef void (*Reduced_column_kernel)(const Reduced_rows&, std::size_t, std::siz
 
 inline Reduced_column_kernel reduced_column_kernel()
 {
-  static const Reduced_column_kernel k = [] {
 #ifdef CGAL_VARIATIONAL_IMPLICIT_3_X86_SIMD
-    __builtin_cpu_init();
-    if(__builtin_cpu_supports("avx512f")) return Reduced_column_kernel(&reduced_column_avx512);
-    if(__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma")) return Reduced_column_kernel(&reduced_column_avx2);
+  static const Reduced_column_kernel k = for_simd_level(Reduced_column_kernel(&reduced_column_plain),
+                                                        Reduced_column_kernel(&reduced_column_avx2),
+                                                        Reduced_column_kernel(&reduced_column_avx512));
+#else
+  static const Reduced_column_kernel k = &reduced_column_plain;
 #endif
-    return Reduced_column_kernel(&reduced_column_plain);
-  }();
   return k;
 }
 

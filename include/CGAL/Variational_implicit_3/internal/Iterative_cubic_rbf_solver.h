@@ -8,8 +8,8 @@
 // Conjugate gradients on the constrained space V = { w : P^T w = 0 }, where the cubic kernel is
 // positive definite: the iterates w stay in V, and a residual r = h - A w matters only modulo
 // range(P) (the polynomial absorbs it), so the polynomial never enters the iteration and is fitted
-// at the end. The products A p are direct sums (cubic_kernel_sum.h): exact, SIMD, one pass over the
-// centres per constraint.
+// at the end. The products A p are direct sums (symmetric_cubic_product.h): exact, SIMD, each
+// kernel value computed once for its two symmetric entries.
 //
 // Preconditioner: two-level overlapping Schwarz (domain decomposition in the manner of Beatson, Light
 // & Billings 2000), additive over the subdomains, multiplicative with the coarse level (see
@@ -19,7 +19,8 @@
 // satisfy its own side conditions. A coarse subdomain of well-spread points carries the smooth,
 // global part of the error, which local solves alone would propagate only a subdomain per iteration.
 // Each subdomain's map r_S -> w_S is a small symmetric matrix, G_S = Q2 (Q2^T A_SS Q2)^-1 Q2^T with
-// Q2 a basis of null(P_S^T), stored once (O(N) in all: a bounded number of entries per point).
+// Q2 a basis of null(P_S^T), stored once as a packed triangle (O(N) in all: a bounded number of
+// entries per point).
 // The local results are summed in a fixed order, so answers do not depend on the number of threads.
 //
 // Warm start: solve() starts from the previous weights (zero for new points), and subdomains built
@@ -32,7 +33,9 @@
 #include <CGAL/Variational_implicit_3/exceptions.h>
 #include <CGAL/Variational_implicit_3/internal/cubic_kernel_sum.h>
 #include <CGAL/Variational_implicit_3/internal/median_split.h>
+#include <CGAL/Variational_implicit_3/internal/Packed_symmetric_matrix.h>
 #include <CGAL/Variational_implicit_3/internal/parallel.h>
+#include <CGAL/Variational_implicit_3/internal/symmetric_cubic_product.h>
 #include <CGAL/Variational_implicit_3/internal/thread_limit.h>
 
 #include <Eigen/Cholesky>
@@ -59,13 +62,15 @@ namespace internal {
 struct Iterative_solver_parameters
   {
   /// max |h_i - f(x_i)| to reach, times max(1, max |h_i|) (normalized units: diagonal 1). Fitted
-  /// weights are ~1e5 times the values, so rounding alone leaves residuals of 1e-9..1e-8.
+  /// weights are ~1e5 times the values, so rounding alone leaves residuals of 1e-9..1e-8, and more
+  /// for 100k+ points (Statistics::rounding_floor: 1e-7 at 200k).
   double tolerance = 5e-8;
   std::size_t max_iterations = 400;  ///< conjugate-gradient iterations per solve
   std::size_t core_size = 128;       ///< points per subdomain core
   /// Points per subdomain, core and overlap. More overlap, fewer iterations (measured on a fitted
   /// 14k system: 116 iterations at 256, 46 at 384, 33 at 512), but memory grows with its square:
-  /// above `large_problem` points the smaller size keeps 200k centres near 2 GB.
+  /// above `large_problem` points the smaller size keeps 200k centres near 1.6 GB (at 200k, 384
+  /// points were measured to save 5 of 78 iterations, for 2.3 times the subdomains' memory).
   std::size_t subdomain_size = 384;
   std::size_t large_problem_subdomain_size = 256;  ///< the subdomain size above `large_problem`
   std::size_t large_problem = 100000;
@@ -83,6 +88,10 @@ public:
   struct Statistics
   {
     std::size_t iterations = 0;   ///< conjugate-gradient iterations of the last solve
+    std::size_t rounds = 0;       ///< iterative-refinement rounds that improved the residual
+    /// The rounding of f's sum at the worst constraint, eps sum_j |w_j| |x_i - x_j|^3: the solve
+    /// stops within twice this, converged or not (normalized units).
+    double rounding_floor = 0;
     std::size_t subdomains = 0;   ///< local subdomains in the preconditioner
     double max_residual = 0;      ///< max_i |h_i - f(x_i)| by direct summation, normalized units
     bool converged = false;       ///< max_residual <= tolerance
@@ -110,13 +119,15 @@ public:
 
   std::size_t size() const { return h_.size(); }
 
-  /// Bytes the solver needs for `n` constraints: the subdomain matrices and a few vectors per point.
+  /// Bytes the solver needs for `n` constraints: the subdomain matrices (packed triangles), the
+  /// coarse one and its factorization's working copies, and a few vectors per point.
   static double bytes_for(std::size_t n, const Parameters& p = Parameters())
   {
     const double m = double(subdomain_count(n, p)), c = double(coarse_count(n, p));
     // A median split makes 2^ceil(log2(n / core)) cores; kept subdomains add up to half as many.
     const double blocks = std::exp2(std::ceil(std::log2((std::max)(1.0, double(n) / double(p.core_size)))));
-    return 1.5 * blocks * (8.0 * m * m + 8.0 * m) + 8.0 * c * c + 120.0 * double(n);
+    return 1.5 * blocks * (4.0 * m * (m + 1) + 8.0 * m) + 4.0 * c * (c + 1) + 2 * 8.0 * c * c +
+           (120.0 + 8.0 * double(symmetric_product_stripes)) * double(n);
   }
 
   /// The subdomain size for n points.
@@ -175,7 +186,7 @@ private:
   struct Block
   {
     std::vector<std::size_t> index;
-    Eigen::MatrixXd G;
+    Packed_symmetric_matrix G;
   };
 
   Vec3 point(std::size_t i) const { return {{x_[i], y_[i], z_[i]}}; }
@@ -220,13 +231,20 @@ private:
     const Eigen::Index rank = qr.rank(), k = m - rank;
     A.applyOnTheLeft(qr.householderQ().adjoint());
     A.applyOnTheRight(qr.householderQ());
-    Eigen::MatrixXd Kinv = Eigen::MatrixXd::Identity(k, k);
-    Eigen::LLT<Eigen::MatrixXd> llt(A.bottomRightCorner(k, k));
+    // K^-1 is formed in G's corner and K factored in place, so that the coarse subdomain (thousands
+    // of points) holds two m x m matrices at a time, not four.
+    Eigen::MatrixXd G = Eigen::MatrixXd::Zero(m, m);
+    auto Kinv = G.bottomRightCorner(k, k);
+    Kinv.setIdentity();
+    Eigen::Ref<Eigen::MatrixXd> K_in_A(A.bottomRightCorner(k, k));
+    Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>> llt(K_in_A);
     if(llt.info() == Eigen::Success) {
       llt.solveInPlace(Kinv);
     } else {
-      // Numerically coincident points: a pseudo-inverse that ignores the null directions.
-      Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(A.bottomRightCorner(k, k));
+      // Numerically coincident points: a pseudo-inverse that ignores the null directions. The
+      // failed factorization overwrote K's lower triangle; its upper one is intact.
+      Eigen::MatrixXd K = A.bottomRightCorner(k, k).selfadjointView<Eigen::Upper>();
+      Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(K);
       const Eigen::VectorXd& ev = eig.eigenvalues();
       const double cut = 1e-13 * ev.cwiseAbs().maxCoeff();
       Eigen::VectorXd inv = Eigen::VectorXd::Zero(ev.size());
@@ -234,8 +252,7 @@ private:
         if(ev[j] > cut) inv[j] = 1.0 / ev[j];
       Kinv = eig.eigenvectors() * inv.asDiagonal() * eig.eigenvectors().transpose();
     }
-    Eigen::MatrixXd G = Eigen::MatrixXd::Zero(m, m);
-    G.bottomRightCorner(k, k) = Kinv;
+    A.resize(0, 0);
     G.applyOnTheLeft(qr.householderQ());
     G.applyOnTheRight(qr.householderQ().adjoint());
     return G;
@@ -352,7 +369,7 @@ private:
         nearest(c, m, idx);
         std::sort(idx.begin(), idx.end());
         idx.erase(std::unique(idx.begin(), idx.end()), idx.end());
-        fresh[k].G = local_map(idx);
+        fresh[k].G = Packed_symmetric_matrix(local_map(idx));
         fresh[k].index = std::move(idx);
       }
     });
@@ -435,7 +452,7 @@ private:
     coarse_z_.clear();
     if(N <= param_.core_size) return;
     coarse_.index = coarse_points(coarse_count(N, param_));
-    coarse_.G = local_map(coarse_.index);
+    coarse_.G = Packed_symmetric_matrix(local_map(coarse_.index));
     for(std::size_t i : coarse_.index) {
       coarse_x_.push_back(x_[i]);
       coarse_y_.push_back(y_[i]);
@@ -471,8 +488,8 @@ private:
   {
     Eigen::VectorXd rc(Eigen::Index(coarse_.index.size()));
     for(std::size_t a = 0; a < coarse_.index.size(); ++a) rc[Eigen::Index(a)] = r[Eigen::Index(coarse_.index[a])];
-    Eigen::VectorXd wc(rc.size());
-    wc.noalias() = coarse_.G.selfadjointView<Eigen::Lower>() * rc;
+    Eigen::VectorXd wc;
+    coarse_.G.multiply(rc, wc);
     return wc;
   }
 
@@ -516,7 +533,7 @@ private:
         const Block& blk = blocks_[k];
         Eigen::VectorXd rs(Eigen::Index(blk.index.size()));
         for(std::size_t a = 0; a < blk.index.size(); ++a) rs[Eigen::Index(a)] = r[Eigen::Index(blk.index[a])];
-        local[k].noalias() = blk.G.selfadjointView<Eigen::Lower>() * rs;
+        blk.G.multiply(rs, local[k]);
       }
     });
     z.setZero(r.size());
@@ -526,15 +543,11 @@ private:
     }
   }
 
-  // q = A p at every constraint, by direct summation.
+  // q = A p at every constraint, by direct summation (each root serving both A_ij and A_ji).
   void multiply(const Eigen::VectorXd& p, Eigen::VectorXd& q) const
   {
-    const std::size_t N = size();
-    q.resize(Eigen::Index(N));
-    const Cubic_centers_view view{x_.data(), y_.data(), z_.data(), p.data(), N};
-    parallel_for_ranges(N, 64, [&](std::size_t b, std::size_t e) {
-      for(std::size_t i = b; i < e; ++i) q[Eigen::Index(i)] = cubic_sum(view, x_[i], y_[i], z_[i]);
-    });
+    q.resize(Eigen::Index(size()));
+    symmetric_cubic_product(Cubic_centers_view{x_.data(), y_.data(), z_.data(), p.data(), size()}, q.data());
   }
 
   // Subtracts from r the linear polynomial closest to it in least squares (the part of a residual
@@ -635,12 +648,30 @@ private:
         break;
       }
       res = refined;
+      ++stats_.rounds;
+      // Within twice the rounding of the sum that measures it, the residual is noise: further
+      // rounds cannot lower it (measured at 200k fitted-like points: a further round of 12
+      // iterations gained nothing; the residual was 0.8 times this estimate).
+      stats_.rounding_floor = rounding_floor(w, r);
+      if(res <= 2 * stats_.rounding_floor) break;
     }
     stats_.max_residual = res;
     stats_.iterations = it;
     stats_.converged = res <= goal;
     weights_.assign(w.data(), w.data() + n);
     polynomial_ = c;
+  }
+
+  // eps sum_j |w_j| |x_i - x_j|^3 at the constraint i of the largest residual |r_i|: the rounding of
+  // the sum that evaluates f there (fitted weights are large and cancel, ~1e9 in all at 200k).
+  double rounding_floor(const Eigen::VectorXd& w, const Eigen::VectorXd& r) const
+  {
+    Eigen::Index worst = 0;
+    r.cwiseAbs().maxCoeff(&worst);
+    const Eigen::VectorXd magnitude = w.cwiseAbs();
+    const Cubic_centers_view view{x_.data(), y_.data(), z_.data(), magnitude.data(), size()};
+    const std::size_t i = std::size_t(worst);
+    return std::numeric_limits<double>::epsilon() * cubic_sum(view, x_[i], y_[i], z_[i]);
   }
 
   // Removes the component of w outside V (warm starts from another solver's or an older solve's

@@ -15,7 +15,7 @@
 #ifndef CGAL_VARIATIONAL_IMPLICIT_3_INTERNAL_CHEBYSHEV_CONTRACTION_H
 #define CGAL_VARIATIONAL_IMPLICIT_3_INTERNAL_CHEBYSHEV_CONTRACTION_H
 
-#include <CGAL/Variational_implicit_3/internal/cubic_kernel_sum.h>  // CGAL_VARIATIONAL_IMPLICIT_3_X86_SIMD
+#include <CGAL/Variational_implicit_3/internal/simd_level.h>
 
 namespace CGAL {
 namespace Variational_implicit_3 {
@@ -78,14 +78,13 @@ chebyshev_contraction_avx512(int n, const double* c, const double* A, const doub
 inline double chebyshev_contraction(int n, const double* c, const double* A, const double* B, const double* C)
 {
   typedef double (*Contraction)(int, const double*, const double*, const double*, const double*);
-  static const Contraction f = [] {
 #ifdef CGAL_VARIATIONAL_IMPLICIT_3_X86_SIMD
-    __builtin_cpu_init();
-    if(__builtin_cpu_supports("avx512f")) return Contraction(&chebyshev_contraction_avx512);
-    if(__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma")) return Contraction(&chebyshev_contraction_avx2);
+  static const Contraction f = for_simd_level(Contraction(&chebyshev_contraction_plain),
+                                              Contraction(&chebyshev_contraction_avx2),
+                                              Contraction(&chebyshev_contraction_avx512));
+#else
+  static const Contraction f = &chebyshev_contraction_plain;
 #endif
-    return Contraction(&chebyshev_contraction_plain);
-  }();
   return f(n, c, A, B, C);
 }
 

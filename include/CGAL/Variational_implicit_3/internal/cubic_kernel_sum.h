@@ -14,14 +14,10 @@
 #ifndef CGAL_VARIATIONAL_IMPLICIT_3_INTERNAL_CUBIC_KERNEL_SUM_H
 #define CGAL_VARIATIONAL_IMPLICIT_3_INTERNAL_CUBIC_KERNEL_SUM_H
 
+#include <CGAL/Variational_implicit_3/internal/simd_level.h>
+
 #include <cmath>
 #include <cstddef>
-
-#if (defined(__GNUC__) || defined(__clang__)) && defined(__x86_64__) && \
-    !defined(CGAL_VARIATIONAL_IMPLICIT_3_NO_SIMD)
-#  define CGAL_VARIATIONAL_IMPLICIT_3_X86_SIMD 1
-#  include <immintrin.h>
-#endif
 
 namespace CGAL {
 namespace Variational_implicit_3 {
@@ -209,14 +205,13 @@ inline Value_and_gradient cubic_sum_and_gradient_plain(const Cubic_centers_view&
 inline const Cubic_kernels& cubic_kernels()
 {
   static const Cubic_kernels k = [] {
+    const Cubic_kernels plain{&cubic_sum_plain, &cubic_sum_and_gradient_plain, "scalar"};
 #ifdef CGAL_VARIATIONAL_IMPLICIT_3_X86_SIMD
-    __builtin_cpu_init();
-    if(__builtin_cpu_supports("avx512f"))
-      return Cubic_kernels{&cubic_sum_avx512, &cubic_sum_and_gradient_avx512, "avx512"};
-    if(__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma"))
-      return Cubic_kernels{&cubic_sum_avx2, &cubic_sum_and_gradient_avx2, "avx2"};
+    return for_simd_level(plain, Cubic_kernels{&cubic_sum_avx2, &cubic_sum_and_gradient_avx2, "avx2"},
+                          Cubic_kernels{&cubic_sum_avx512, &cubic_sum_and_gradient_avx512, "avx512"});
+#else
+    return plain;
 #endif
-    return Cubic_kernels{&cubic_sum_plain, &cubic_sum_and_gradient_plain, "scalar"};
   }();
   return k;
 }
