@@ -88,7 +88,7 @@ public:
   /// Target maximum distance between the input surface and the zero set (default 1e-3).
   Fitting_options& tolerance(double t) { tolerance_ = t; return *this; }
   /// The most centres the fit may use (default 50,000). Memory peaks with the dense factor at
-  /// `dense_limit()` (about 2 GB at 16,000); the iterative solve beyond needs under 1 GB at 50,000.
+  /// `dense_limit()` (about 2 GB at 16,000); the iterative solve beyond needs about 0.55 GB at 50,000.
   Fitting_options& max_centers(std::size_t n) { max_centers_ = n; return *this; }
   /// Up to this many centres the fit solves densely (an extended Cholesky factor, 8 n^2 bytes);
   /// beyond, by preconditioned conjugate gradients in O(n) memory (default 16,000).
