@@ -154,9 +154,10 @@ TEST(IterativeSolver, PackedSymmetricMatrixMultipliesAsDense)
     for(Eigen::Index i = 0; i < n; ++i) x[i] = u(rng);
     const VI::internal::Packed_symmetric_matrix packed(m);
     packed.multiply(x, y);
-    const Eigen::VectorXd expected = m.selfadjointView<Eigen::Lower>() * x;
     ASSERT_EQ(y.size(), n);
     EXPECT_EQ(packed.bytes(), std::size_t(n * (n + 1) / 2) * sizeof(double));
+    if(n == 0) continue;  // (Eigen's own selfadjoint product binds a null reference when empty)
+    const Eigen::VectorXd expected = m.selfadjointView<Eigen::Lower>() * x;
     for(Eigen::Index i = 0; i < n; ++i) EXPECT_NEAR(y[i], expected[i], 1e-12 * double(n)) << n << " " << i;
   }
 }
