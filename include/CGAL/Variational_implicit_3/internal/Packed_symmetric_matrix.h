@@ -33,7 +33,6 @@ public:
     }
   }
 
-  Eigen::Index rows() const { return n_; }
   std::size_t bytes() const { return entries_.size() * sizeof(double); }
 
   /// y = M x. Column j's lower part contributes a dot product to y_j and an update to y below j.
