@@ -99,14 +99,17 @@ public:
 
   /// Interpolates scattered constraints: the function takes the value `values[i]` at `points[i]`
   /// (Turk and O'Brien's variational implicit surfaces). Points with exactly the same coordinates and
-  /// the same value are merged (counted in `report`).
+  /// the same value are merged; so are points closer than 1e-5 of the points' bounding-box diagonal,
+  /// whatever their values, into one that takes their mean value (closer points make the system
+  /// unsolvable in double precision). Both are counted in `report`, whose residual covers every
+  /// point given.
   ///
   /// \tparam PointRange a range of `Point_3`
   /// \tparam ValueRange a range of numbers convertible to `double`
   /// \param points where the values are prescribed
   /// \param values the value at each point (negative inside)
   /// \param report if not null, receives what the solve did (merged duplicates, residual, method).
-  /// \throws Variational_implicit_3::Invalid_input_error for fewer than 4 distinct points, points
+  /// \throws Variational_implicit_3::Invalid_input_error for fewer than 4 points apart, points
   ///         that are all coplanar, duplicate points with different values, non-finite numbers, or
   ///         ranges of different sizes.
   /// \throws Variational_implicit_3::Numerical_error if the system is numerically singular.

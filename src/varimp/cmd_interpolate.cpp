@@ -35,6 +35,9 @@ int run(const std::vector<std::string>& args)
   if(!a.has("--quiet")) {
     if(report.merged_duplicates > 0)
       std::cerr << "merged " << report.merged_duplicates << " exact duplicate point(s) with equal values\n";
+    if(report.merged_near_duplicates > 0)
+      std::cerr << "merged " << report.merged_near_duplicates
+                << " point(s) closer than 1e-5 of the diagonal to another (values averaged; counted in the residual)\n";
     std::cerr << "interpolated " << report.centers << " constraints; max residual " << report.max_residual
               << (report.lu_fallback ? " (LU fallback)" : "") << "\n";
   }

@@ -248,6 +248,44 @@ TEST(InterpolantBadInput, ExactDuplicatesAreMergedAndCounted)
   EXPECT_LE(max_residual(f, c), 1e-9 * max_abs(c.values));
 }
 
+// Points closer than 1e-5 of the diagonal to another are merged into it at the mean of their values
+// (the systems they make cannot be solved in double precision: the iterative solver made no progress
+// at 1e-7); points 1e-4 apart are kept. The reported residual covers the merged points' own values.
+TEST(InterpolantBadInput, NearDuplicatesAreMergedAndCounted)
+{
+  Constraints c = smooth_function_samples(300, 2.0, {{1, -1, 3}});
+  const std::size_t n = c.points.size();
+  const double diagonal = 2.0 * std::sqrt(3.0);  // about: the samples fill the cube of side 2
+  std::mt19937 rng(4);
+  std::normal_distribution<double> g;
+  auto moved = [&](const Point& p, double d) {
+    const K::Vector_3 v(g(rng), g(rng), g(rng));
+    return p + (d * diagonal / std::sqrt(v.squared_length())) * v;
+  };
+  for(std::size_t i = 0; i < 40; ++i) {
+    c.points.push_back(moved(c.points[i], 1e-9));
+    c.values.push_back(c.values[i]);
+  }
+  for(std::size_t i = 40; i < 50; ++i) {
+    c.points.push_back(moved(c.points[i], 1e-4));
+    c.values.push_back(c.values[i]);
+  }
+  c.points.push_back(moved(c.points[60], 1e-7));  // and a value 1e-3 off: both are missed by half
+  c.values.push_back(c.values[60] + 1e-3);
+  VI::Interpolation_report report;
+  const Function f(c.points, c.values, &report);
+  EXPECT_EQ(report.merged_duplicates, 0u);
+  EXPECT_EQ(report.merged_near_duplicates, 41u);
+  EXPECT_EQ(f.number_of_centers(), n + 10);
+  const double worst = max_residual(f, c);
+  EXPECT_NEAR(worst, 5e-4, 1e-5);  // and the slope of f over 1e-7 of the diagonal
+  EXPECT_NEAR(report.max_residual, worst, 1e-9);
+  double elsewhere = 0;
+  for(std::size_t i = 0; i < c.points.size(); ++i)
+    if(i != 60 && i + 1 != c.points.size()) elsewhere = std::max(elsewhere, std::abs(f(c.points[i]) - c.values[i]));
+  EXPECT_LE(elsewhere, 1e-7 * max_abs(c.values));
+}
+
 TEST(InterpolantBadInput, NonFiniteNumbers)
 {
   for(double bad : {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity()}) {

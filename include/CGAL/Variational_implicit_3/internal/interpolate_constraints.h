@@ -2,8 +2,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
 // From scattered constraints (points with values, user coordinates) to the data of the interpolating
-// cubic RBF function: validation, merging of exact duplicates, normalization, the dense solve, and
-// the bounding sphere and inner point the meshers need.
+// cubic RBF function: validation, merging of duplicates and near-duplicates, normalization, the
+// solve, and the bounding sphere and inner point the meshers need.
 
 #ifndef CGAL_VARIATIONAL_IMPLICIT_3_INTERNAL_INTERPOLATE_CONSTRAINTS_H
 #define CGAL_VARIATIONAL_IMPLICIT_3_INTERNAL_INTERPOLATE_CONSTRAINTS_H
@@ -12,6 +12,7 @@
 #include <CGAL/Variational_implicit_3/Interpolation_report.h>
 #include <CGAL/Variational_implicit_3/exceptions.h>
 #include <CGAL/Variational_implicit_3/internal/Cubic_rbf_solver.h>
+#include <CGAL/Variational_implicit_3/internal/Point_hash_grid.h>
 #include <CGAL/Variational_implicit_3/internal/cubic_kernel_sum.h>
 
 #include <algorithm>
@@ -95,6 +96,44 @@ inline void find_inner_point(Cubic_rbf_model& m, const std::vector<std::array<do
                                m.origin[2] + m.scale * best[2]}});
 }
 
+/// Constraints closer than this (a fraction of the bounding box's diagonal) are merged. Two points
+/// at distance d make the system's condition number grow as 1/d^2: measured on 1,500 smooth samples
+/// with 215 copies moved by d (both solvers, residual goal 5e-8 of the diagonal), d = 5e-6 still
+/// reached 6e-8, d = 1e-6 stopped at 4e-7 (iterative) and 8e-7 (dense), and below 5e-7 the iterative
+/// solver made no progress at all while the dense one needed LU. No mesher resolves 1e-5 of the
+/// diagonal, and the fitting loop keeps its constraints half its tolerance apart.
+constexpr double near_duplicate_distance = 1e-5;
+
+/// Merges each normalized point within near_duplicate_distance of an earlier kept one into the
+/// closest such (greedily, in order: kept points end up at least that far apart); a kept point takes
+/// the mean of its group's values. Returns the kept points' positions in `p`; `group[i]` is the kept
+/// point that point i went to.
+inline void merge_near_duplicates(std::vector<std::array<double, 3>>& p, std::vector<double>& h,
+                                  std::vector<std::size_t>& group)
+{
+  Point_hash_grid grid(near_duplicate_distance);
+  std::vector<std::array<double, 3>> kept;
+  std::vector<double> sum;
+  std::vector<std::size_t> count;
+  group.assign(p.size(), 0);
+  for(std::size_t i = 0; i < p.size(); ++i) {
+    std::size_t k = grid.closest_within(p[i], near_duplicate_distance);
+    if(k == Point_hash_grid::none) {
+      k = kept.size();
+      grid.insert(p[i], k);
+      kept.push_back(p[i]);
+      sum.push_back(0.0);
+      count.push_back(0);
+    }
+    sum[k] += h[i];
+    ++count[k];
+    group[i] = k;
+  }
+  p.swap(kept);
+  h.resize(p.size());
+  for(std::size_t k = 0; k < p.size(); ++k) h[k] = sum[k] / double(count[k]);
+}
+
 /// Interpolates `values` at `points` (user coordinates).
 inline Cubic_rbf_model interpolate_constraints(const std::vector<std::array<double, 3>>& points,
                                                const std::vector<double>& values, Interpolation_report* report)
@@ -141,6 +180,13 @@ inline Cubic_rbf_model interpolate_constraints(const std::vector<std::array<doub
   for(auto& q : p)
     for(int k = 0; k < 3; ++k) q[k] = (q[k] - origin[k]) / diagonal;
   for(std::size_t i : keep) h.push_back(values[i] / diagonal);
+  const std::vector<std::array<double, 3>> distinct = p;
+  const std::vector<double> distinct_values = h;
+  std::vector<std::size_t> group;
+  merge_near_duplicates(p, h, group);
+  if(p.size() < 4)
+    throw Invalid_input_error("at least 4 points farther apart than " + std::to_string(near_duplicate_distance) +
+                              " of their bounding box's diagonal are needed, got " + std::to_string(p.size()));
 
   Cubic_rbf_solver solver;
   solver.add_constraints(p, h);
@@ -157,8 +203,20 @@ inline Cubic_rbf_model interpolate_constraints(const std::vector<std::array<doub
   if(report) {
     report->input_points = points.size();
     report->merged_duplicates = points.size() - keep.size();
+    report->merged_near_duplicates = keep.size() - p.size();
     report->centers = m.size();
-    report->max_residual = solver.max_residual() * diagonal;
+    // The solver's residual is against the groups' mean values: a merged point's own value is
+    // checked directly (merged groups are rare; each check is one sum over the centres).
+    double residual = solver.max_residual();
+    std::vector<char> merged(p.size(), 0);
+    for(std::size_t i = 0; i < group.size(); ++i)
+      if(distinct[i] != p[group[i]]) merged[group[i]] = 1;
+    for(std::size_t i = 0; i < group.size(); ++i)
+      if(merged[group[i]]) {
+        const auto& u = distinct[i];
+        residual = (std::max)(residual, std::abs(distinct_values[i] - normalized_value(m, u[0], u[1], u[2])));
+      }
+    report->max_residual = residual * diagonal;
     report->refinement_steps = solver.refinement_steps();
     report->solver_iterations = solver.iterations();
     report->lu_fallback = solver.lu_fallback();
