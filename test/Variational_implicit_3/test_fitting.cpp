@@ -350,3 +350,33 @@ TEST(FittingRealMesh, SpotBeyondTheDenseLimitConverges)
     ASSERT_LT(std::abs(f(p)), 2 * tol * r.diagonal) << "at vertex " << p;
   }
 }
+
+// A broken mesh that stops short (teapot: 4 unwelded parts, 10 holes, self-intersections): the
+// result is no worse on its mesh than any function whose mesh was checked along the way. Before this
+// was enforced, the function with the lowest sample error (0.10%) was kept and its final mesh check
+// found 0.90%, against 0.35% for the function checked at iteration 22 (measured).
+TEST(FittingRealMesh, StoppedShortKeepsTheBestCheckedFunction)
+{
+  const std::string path = std::string(VARIMP_TEST_MESHES_DIR) + "/teapot.obj";
+  if(!std::ifstream(path)) GTEST_SKIP() << "shared test meshes not found at " << VARIMP_TEST_MESHES_DIR;
+  if(std::getenv("VARIMP_TEST_QUICK")) GTEST_SKIP() << "a one-minute fit; run without VARIMP_TEST_QUICK";
+  const Soup s = VI::read_triangle_soup<Kernel>(path);
+  VI::Fitting_report r;
+  const Function f = fit(s, VI::Fitting_options(), r);
+  ASSERT_FALSE(r.converged) << "teapot was expected to stop short of 0.1%";
+  std::size_t checked = 0;
+  for(const VI::Fitting_iteration& it : r.iterations)
+    if(it.mesh_checked) {
+      ++checked;
+      EXPECT_LE(r.max_error, it.max_error) << "iteration " << it.iteration;
+    }
+  EXPECT_GE(checked, 1u);
+  EXPECT_DOUBLE_EQ(f.tolerance(), r.max_error);
+  EXPECT_EQ(f.number_of_centers(), r.centers);
+  // The mesh handed out is the result's: its vertices lie on f's zero set, within the reported error
+  // of the input away from its holes (where the zero set must close them).
+  ASSERT_FALSE(r.surface_points.empty());
+  double largest_value = 0;
+  for(const auto& p : r.surface_points) largest_value = (std::max)(largest_value, std::abs(f(Kernel::Point_3(p[0], p[1], p[2]))));
+  EXPECT_LT(largest_value, 1e-3 * r.diagonal);
+}

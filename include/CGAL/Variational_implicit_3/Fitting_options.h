@@ -66,9 +66,9 @@ struct Fitting_report
   double seconds_evaluate = 0;               ///< evaluating the function on candidates
   double seconds_mesh_check = 0;             ///< meshing the zero set for the mesh checks (their oracle queries are in seconds_oracle)
   std::size_t mesh_checks = 0;               ///< how often the zero set was meshed and checked
-  /// The result's zero set as the last mesh check extracted it (Surface_mesher at a quarter of
-  /// the error measured before the check), user coordinates: the passing check of a converged fit,
-  /// or the final check of one that stopped short; empty without a check. `varimp fit --mesh` writes
+  /// The result's zero set as its mesh check extracted it (Surface_mesher at a quarter of the error
+  /// measured before the check), user coordinates: the passing check of a converged fit, or the
+  /// check of the function kept by one that stopped short; empty without a check. `varimp fit --mesh` writes
   /// it instead of meshing again.
   std::vector<std::array<double, 3>> surface_points;
   std::vector<std::array<std::size_t, 3>> surface_triangles; ///< the triangles of `surface_points`, oriented outward
@@ -112,7 +112,8 @@ public:
   /// tips that run on past the input's — at the cost of one meshing per check (at most 8 checks; a
   /// fit still failing then stops with "mesh_check_limit"). A fit that stops short of the tolerance
   /// at a cap or a stall (not at the time budget or the callback) is meshed and measured once more,
-  /// so that its reported `max_error` is the mesh's.
+  /// so that its reported `max_error` is the mesh's; an earlier function whose check found less
+  /// becomes the result instead.
   Fitting_options& mesh_check(bool b) { mesh_check_ = b; return *this; }
 
   /// Receives each iteration's figures and its function as a complete model (bounding sphere, inner

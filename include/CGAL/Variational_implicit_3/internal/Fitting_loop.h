@@ -179,6 +179,8 @@ public:
       // Keep the best function seen: a converged one, else no sign errors first, then the smallest
       // maximum error.
       const double score = m.max_error + (m.sign_errors.empty() ? 0.0 : 1.0 + double(m.sign_errors.size()));
+      if(m.mesh_checked && !m.mesher_failed && !passes(m) && score < best_checked_.score)
+        keep_checked(f, m, score);
       if(passes(m) || score < best_score) {
         best_score = score;
         best = model_of(f);
@@ -485,7 +487,10 @@ private:
   // A fit that stops short of the tolerance (a cap, a stall) is judged on its mesh too: the error it
   // reports is then the mesh's, which its samples underestimate (ogre: samples 0.125%, mesh 0.41%),
   // and `varimp fit --mesh` writes that mesh. Not after the time budget or the caller's stop.
-  void check_unconverged(const Cubic_rbf_model& best)
+  // The best function by its samples may be worse on its mesh than an earlier one whose mesh was
+  // checked (teapot: samples 0.10%, its mesh 0.90%, an earlier checked mesh 0.35%): then the
+  // earlier one is the result.
+  void check_unconverged(Cubic_rbf_model& best)
   {
     if(report_.converged || !mesher_ || !options_.mesh_check() || best.size() == 0 ||
        report_.stop_reason == "time_budget" || report_.stop_reason == "callback")
@@ -495,11 +500,50 @@ private:
     Measurement m;
     if(!mesh_and_measure(snapshot, m)) return;
     report_.max_error = (std::max)(report_.max_error, m.max_zero_set_error);
+    const double score = report_.max_error + (report_.sign_errors == 0 ? 0.0 : 1.0 + double(report_.sign_errors));
+    if(best_checked_.score < score) {
+      Checked& c = best_checked_;
+      best = std::move(c.model);
+      report_.max_error = c.max_error;
+      report_.mean_error = c.mean_error;
+      report_.sign_errors = c.sign_errors;
+      report_.centers = c.centers;
+      report_.worst = std::move(c.worst);
+      report_.surface_points = std::move(c.points);
+      report_.surface_triangles = std::move(c.triangles);
+      return;
+    }
     std::vector<Fitting_error_location> worst = error_locations(m);
     worst.insert(worst.end(), report_.worst.begin(), report_.worst.end());
     report_.worst = spread_worst(std::move(worst));
     report_.surface_points.swap(checked_points_);
     report_.surface_triangles.swap(checked_triangles_);
+  }
+
+  // The best function whose mesh was checked (and failed), with what the report would say of it.
+  struct Checked
+  {
+    double score = std::numeric_limits<double>::infinity();
+    Cubic_rbf_model model;
+    double max_error = 0, mean_error = 0;
+    std::size_t sign_errors = 0, centers = 0;
+    std::vector<Fitting_error_location> worst;
+    std::vector<std::array<double, 3>> points;
+    std::vector<std::array<std::size_t, 3>> triangles;
+  };
+
+  void keep_checked(const Current_function& f, const Measurement& m, double score)
+  {
+    Checked& c = best_checked_;
+    c.score = score;
+    c.model = model_of(f);
+    c.max_error = m.max_error;
+    c.mean_error = m.mean_error;
+    c.sign_errors = m.sign_errors.size();
+    c.centers = solver_.size();
+    c.worst = worst_locations(m);
+    c.points = checked_points_;
+    c.triangles = checked_triangles_;
   }
 
   // Meshes `model` (into checked_points_ / checked_triangles_) and measures every vertex against the
@@ -800,6 +844,7 @@ private:
   Zero_set_mesher mesher_;
   std::vector<std::array<double, 3>> checked_points_;  // the last mesh check's mesh
   std::vector<std::array<std::size_t, 3>> checked_triangles_;
+  Checked best_checked_;
   std::vector<Vec3> worst_trail_;  // where each iteration's largest error lay (stalled())
   Clock::time_point start_;
   std::mt19937_64 rng_;
