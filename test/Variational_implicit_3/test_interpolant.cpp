@@ -284,6 +284,15 @@ TEST(InterpolantBadInput, NearDuplicatesAreMergedAndCounted)
   for(std::size_t i = 0; i < c.points.size(); ++i)
     if(i != 60 && i + 1 != c.points.size()) elsewhere = std::max(elsewhere, std::abs(f(c.points[i]) - c.values[i]));
   EXPECT_LE(elsewhere, 1e-7 * max_abs(c.values));
+
+  // Four distinct points of which only three are apart: too few.
+  const std::vector<Point> few{Point(0, 0, 0), Point(1, 0, 0), Point(0, 1, 0), Point(0, 1e-7, 0)};
+  try {
+    Function g(few, std::vector<double>{0.0, 1.0, 2.0, 3.0});
+    FAIL() << "three points apart were accepted";
+  } catch(const VI::Invalid_input_error& e) {
+    EXPECT_NE(std::string(e.what()).find("farther apart"), std::string::npos) << e.what();
+  }
 }
 
 TEST(InterpolantBadInput, NonFiniteNumbers)

@@ -184,9 +184,12 @@ inline Cubic_rbf_model interpolate_constraints(const std::vector<std::array<doub
   const std::vector<double> distinct_values = h;
   std::vector<std::size_t> group;
   merge_near_duplicates(p, h, group);
-  if(p.size() < 4)
-    throw Invalid_input_error("at least 4 points farther apart than " + std::to_string(near_duplicate_distance) +
-                              " of their bounding box's diagonal are needed, got " + std::to_string(p.size()));
+  if(p.size() < 4) {
+    std::ostringstream os;
+    os << "at least 4 points farther apart than " << near_duplicate_distance
+       << " of their bounding box's diagonal are needed, got " << p.size();
+    throw Invalid_input_error(os.str());
+  }
 
   Cubic_rbf_solver solver;
   solver.add_constraints(p, h);
