@@ -178,17 +178,13 @@ public:
 
       // Keep the best function seen: a converged one, else no sign errors first, then the smallest
       // maximum error.
-      const double score = m.max_error + (m.sign_errors.empty() ? 0.0 : 1.0 + double(m.sign_errors.size()));
+      const double score = score_of(m.max_error, m.sign_errors.size());
       if(m.mesh_checked && !m.mesher_failed && !passes(m) && score < best_checked_.score)
-        keep_checked(f, m, score);
+        best_checked_ = Checked{score, model_of(f), figures_of(m), checked_points_, checked_triangles_};
       if(passes(m) || score < best_score) {
         best_score = score;
         best = model_of(f);
-        report_.max_error = m.max_error;
-        report_.mean_error = m.mean_error;
-        report_.sign_errors = m.sign_errors.size();
-        report_.centers = solver_.size();
-        report_.worst = worst_locations(m);
+        publish(figures_of(m));
         report_.surface_points.clear();
         report_.surface_triangles.clear();
         if(passes(m) && m.mesh_checked) {
@@ -500,15 +496,10 @@ private:
     Measurement m;
     if(!mesh_and_measure(snapshot, m)) return;
     report_.max_error = (std::max)(report_.max_error, m.max_zero_set_error);
-    const double score = report_.max_error + (report_.sign_errors == 0 ? 0.0 : 1.0 + double(report_.sign_errors));
-    if(best_checked_.score < score) {
+    if(best_checked_.score < score_of(report_.max_error, report_.sign_errors)) {
       Checked& c = best_checked_;
       best = std::move(c.model);
-      report_.max_error = c.max_error;
-      report_.mean_error = c.mean_error;
-      report_.sign_errors = c.sign_errors;
-      report_.centers = c.centers;
-      report_.worst = std::move(c.worst);
+      publish(std::move(c.figures));
       report_.surface_points = std::move(c.points);
       report_.surface_triangles = std::move(c.triangles);
       return;
@@ -520,31 +511,43 @@ private:
     report_.surface_triangles.swap(checked_triangles_);
   }
 
-  // The best function whose mesh was checked (and failed), with what the report would say of it.
+  // What the report says of the function it returns.
+  struct Figures
+  {
+    double max_error = 0, mean_error = 0;
+    std::size_t sign_errors = 0, centers = 0;
+    std::vector<Fitting_error_location> worst;
+  };
+
+  Figures figures_of(const Measurement& m) const
+  {
+    return Figures{m.max_error, m.mean_error, m.sign_errors.size(), solver_.size(), worst_locations(m)};
+  }
+
+  void publish(Figures r)
+  {
+    report_.max_error = r.max_error;
+    report_.mean_error = r.mean_error;
+    report_.sign_errors = r.sign_errors;
+    report_.centers = r.centers;
+    report_.worst = std::move(r.worst);
+  }
+
+  // Functions compare by their largest error, any sign error counting more than every distance.
+  static double score_of(double max_error, std::size_t sign_errors)
+  {
+    return max_error + (sign_errors == 0 ? 0.0 : 1.0 + double(sign_errors));
+  }
+
+  // The best function whose mesh was checked (and failed), with its figures and its mesh.
   struct Checked
   {
     double score = std::numeric_limits<double>::infinity();
     Cubic_rbf_model model;
-    double max_error = 0, mean_error = 0;
-    std::size_t sign_errors = 0, centers = 0;
-    std::vector<Fitting_error_location> worst;
+    Figures figures;
     std::vector<std::array<double, 3>> points;
     std::vector<std::array<std::size_t, 3>> triangles;
   };
-
-  void keep_checked(const Current_function& f, const Measurement& m, double score)
-  {
-    Checked& c = best_checked_;
-    c.score = score;
-    c.model = model_of(f);
-    c.max_error = m.max_error;
-    c.mean_error = m.mean_error;
-    c.sign_errors = m.sign_errors.size();
-    c.centers = solver_.size();
-    c.worst = worst_locations(m);
-    c.points = checked_points_;
-    c.triangles = checked_triangles_;
-  }
 
   // Meshes `model` (into checked_points_ / checked_triangles_) and measures every vertex against the
   // input into `m`; false if the mesher found nothing to mesh.

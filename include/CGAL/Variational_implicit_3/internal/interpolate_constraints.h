@@ -104,34 +104,37 @@ inline void find_inner_point(Cubic_rbf_model& m, const std::vector<std::array<do
 /// diagonal, and the fitting loop keeps its constraints half its tolerance apart.
 constexpr double near_duplicate_distance = 1e-5;
 
-/// Merges each normalized point within near_duplicate_distance of an earlier kept one into the
-/// closest such (greedily, in order: kept points end up at least that far apart); a kept point takes
-/// the mean of its group's values. Returns the kept points' positions in `p`; `group[i]` is the kept
-/// point that point i went to.
-inline void merge_near_duplicates(std::vector<std::array<double, 3>>& p, std::vector<double>& h,
-                                  std::vector<std::size_t>& group)
+/// Constraints with near-duplicates merged: each point within near_duplicate_distance of an earlier
+/// kept one joins the closest such (greedily, in order: kept points end up at least that far apart),
+/// and a kept point takes the mean of its group's values.
+struct Merged_constraints
 {
+  std::vector<std::array<double, 3>> points;  ///< the kept points
+  std::vector<double> values;                 ///< their groups' mean values
+  std::vector<std::size_t> count;             ///< their groups' sizes
+  std::vector<std::size_t> group;             ///< for each given point, the kept point it joined
+};
+
+inline Merged_constraints merge_near_duplicates(const std::vector<std::array<double, 3>>& p, const std::vector<double>& h)
+{
+  Merged_constraints out;
   Point_hash_grid grid(near_duplicate_distance);
-  std::vector<std::array<double, 3>> kept;
-  std::vector<double> sum;
-  std::vector<std::size_t> count;
-  group.assign(p.size(), 0);
+  out.group.resize(p.size());
   for(std::size_t i = 0; i < p.size(); ++i) {
     std::size_t k = grid.closest_within(p[i], near_duplicate_distance);
     if(k == Point_hash_grid::none) {
-      k = kept.size();
+      k = out.points.size();
       grid.insert(p[i], k);
-      kept.push_back(p[i]);
-      sum.push_back(0.0);
-      count.push_back(0);
+      out.points.push_back(p[i]);
+      out.values.push_back(0.0);
+      out.count.push_back(0);
     }
-    sum[k] += h[i];
-    ++count[k];
-    group[i] = k;
+    out.values[k] += h[i];
+    ++out.count[k];
+    out.group[i] = k;
   }
-  p.swap(kept);
-  h.resize(p.size());
-  for(std::size_t k = 0; k < p.size(); ++k) h[k] = sum[k] / double(count[k]);
+  for(std::size_t k = 0; k < out.values.size(); ++k) out.values[k] /= double(out.count[k]);
+  return out;
 }
 
 /// Interpolates `values` at `points` (user coordinates).
@@ -180,19 +183,16 @@ inline Cubic_rbf_model interpolate_constraints(const std::vector<std::array<doub
   for(auto& q : p)
     for(int k = 0; k < 3; ++k) q[k] = (q[k] - origin[k]) / diagonal;
   for(std::size_t i : keep) h.push_back(values[i] / diagonal);
-  const std::vector<std::array<double, 3>> distinct = p;
-  const std::vector<double> distinct_values = h;
-  std::vector<std::size_t> group;
-  merge_near_duplicates(p, h, group);
-  if(p.size() < 4) {
+  const Merged_constraints kept = merge_near_duplicates(p, h);
+  if(kept.points.size() < 4) {
     std::ostringstream os;
     os << "at least 4 points farther apart than " << near_duplicate_distance
-       << " of their bounding box's diagonal are needed, got " << p.size();
+       << " of their bounding box's diagonal are needed, got " << kept.points.size();
     throw Invalid_input_error(os.str());
   }
 
   Cubic_rbf_solver solver;
-  solver.add_constraints(p, h);
+  solver.add_constraints(kept.points, kept.values);
   solver.solve();
   m.cx = solver.x();
   m.cy = solver.y();
@@ -201,24 +201,19 @@ inline Cubic_rbf_model interpolate_constraints(const std::vector<std::array<doub
   m.polynomial = solver.polynomial();
   // The meshers' sphere: the box's circumsphere with a margin, so the zero set near the box fits.
   m.bounding_sphere = {{origin[0], origin[1], origin[2], 0.55 * diagonal}};
-  find_inner_point(m, p, h);
+  find_inner_point(m, kept.points, kept.values);
 
   if(report) {
     report->input_points = points.size();
     report->merged_duplicates = points.size() - keep.size();
-    report->merged_near_duplicates = keep.size() - p.size();
+    report->merged_near_duplicates = keep.size() - kept.points.size();
     report->centers = m.size();
-    // The solver's residual is against the groups' mean values: a merged point's own value is
-    // checked directly (merged groups are rare; each check is one sum over the centres).
+    // The solver's residual is against the groups' mean values: the members of merged groups are
+    // checked directly against their own (such groups are rare; each check is one sum over the centres).
     double residual = solver.max_residual();
-    std::vector<char> merged(p.size(), 0);
-    for(std::size_t i = 0; i < group.size(); ++i)
-      if(distinct[i] != p[group[i]]) merged[group[i]] = 1;
-    for(std::size_t i = 0; i < group.size(); ++i)
-      if(merged[group[i]]) {
-        const auto& u = distinct[i];
-        residual = (std::max)(residual, std::abs(distinct_values[i] - normalized_value(m, u[0], u[1], u[2])));
-      }
+    for(std::size_t i = 0; i < p.size(); ++i)
+      if(kept.count[kept.group[i]] > 1)
+        residual = (std::max)(residual, std::abs(h[i] - normalized_value(m, p[i][0], p[i][1], p[i][2])));
     report->max_residual = residual * diagonal;
     report->refinement_steps = solver.refinement_steps();
     report->solver_iterations = solver.iterations();
