@@ -27,7 +27,7 @@ typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
 typedef K::Point_3 Point;
 typedef VI::Mesh_oracle_3<> Oracle;
 
-const char* const mesh_names[] = {"stanford-bunny.obj", "nefertiti.obj"};
+const char* const mesh_names[] = {"stanford-bunny.obj", "nefertiti.obj", "ogre.obj"};  // ogre: 44 parts, crossing
 
 VI::Triangle_soup<K> torus_soup(std::size_t nu, std::size_t nv)
 {
@@ -55,7 +55,7 @@ const VI::Triangle_soup<K>& soup(int m)
   if(it != cache.end()) return it->second;
   const std::string path = std::string(VARIMP_BENCH_MESHES_DIR) + "/" + mesh_names[m];
   if(std::ifstream(path).good()) return cache[m] = VI::read_triangle_soup<K>(path);
-  return cache[m] = torus_soup(m == 0 ? 187 : 250, 186 + 14 * m); // ~70k / ~100k faces
+  return cache[m] = torus_soup(m == 0 ? 187 : 250, 186 + 14 * m); // ~70k / ~100k+ faces
 }
 
 const Oracle& oracle(int m)
@@ -98,6 +98,28 @@ void BM_build(benchmark::State& state)
     benchmark::DoNotOptimize(o.diagonal());
   }
   state.counters["memory_MB"] = double(bytes) / 1e6;
+  label(state, m);
+}
+
+// What orientation by nesting adds to a build: the parts, their nesting and crossings (the winding
+// tests and exact triangle tests between parts whose boxes nest).
+void BM_nesting(benchmark::State& state)
+{
+  const int m = static_cast<int>(state.range(0));
+  const auto& s = soup(m);
+  std::vector<std::array<double, 3>> xyz;
+  for(const Point& p : s.points) xyz.push_back({p.x(), p.y(), p.z()});
+  const auto T = VI::internal::analyze_soup(xyz.size(), [&](std::size_t i) { return xyz[i]; }, s.triangles);
+  std::size_t parts = 0, crossings = 0;
+  for(auto _ : state) {
+    VI::internal::Soup_parts S = VI::internal::split_into_parts(xyz, s.triangles, T);
+    VI::internal::measure_nesting<K>(s.points, xyz, s.triangles, T, S);
+    parts = S.info.size();
+    crossings = 0;
+    for(const auto& p : S.info) crossings += p.crossings;
+  }
+  state.counters["parts"] = double(parts);
+  state.counters["crossings"] = double(crossings);
   label(state, m);
 }
 
@@ -194,7 +216,8 @@ void BM_winding_vs_brute_force(benchmark::State& state)
 
 } // namespace
 
-BENCHMARK(BM_build)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_build)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->Iterations(5);
+BENCHMARK(BM_nesting)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->Iterations(5);
 BENCHMARK_TEMPLATE(BM_batch, 0)->Name("BM_distance_1e6_batch")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
 BENCHMARK_TEMPLATE(BM_batch, 1)->Name("BM_winding_number_1e6_batch")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
 BENCHMARK_TEMPLATE(BM_batch, 2)->Name("BM_signed_distance_1e6_batch")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();

@@ -111,7 +111,9 @@ make_variational_implicit(const Variational_implicit_3::Mesh_oracle_3<TriangleMe
 ///
 /// \tparam FaceGraph a model of `FaceGraph`
 /// \param mesh the input surface
-/// \param options see the oracle overload
+/// \param options see the oracle overload; `options.oracle_options()` configures the oracle built
+///        from `mesh` (orientation handling: by default closed shells are oriented by their nesting,
+///        so hollow solids keep their cavities)
 /// \param report if not null, receives per-iteration figures and the outcome
 /// \param np optional named parameters: `vertex_point_map` (default `get(CGAL::vertex_point, mesh)`)
 /// \throws Variational_implicit_3::Invalid_input_error for a mesh without usable faces,
@@ -127,7 +129,7 @@ make_variational_implicit(const FaceGraph& mesh,
 {
   typedef typename Variational_implicit_3::internal::Oracle_default_traits<FaceGraph>::type Gt;
   const auto start = std::chrono::steady_clock::now();
-  const Variational_implicit_3::Mesh_oracle_3<Variational_implicit_3::Triangle_soup<Gt>, Gt> oracle(mesh, np);
+  const Variational_implicit_3::Mesh_oracle_3<Variational_implicit_3::Triangle_soup<Gt>, Gt> oracle(mesh, np, options.oracle_options());
   const double build = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   Variational_implicit_3::Fitting_report local;
   Variational_implicit_3::Fitting_report& r = report ? *report : local;

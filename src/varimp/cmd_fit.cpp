@@ -4,6 +4,7 @@
 #include "command.h"
 #include "json.h"
 #include "mesh_output.h"
+#include "oracle_flags.h"
 #include "output_file.h"
 #include "render_model.h"
 
@@ -33,8 +34,18 @@ void write_report(const std::string& path, const VI::Fitting_report& r, double m
     os << "{\n  \"input\": {\"vertices\": " << in.vertices << ", \"faces\": " << in.faces
        << ", \"closed\": " << (in.closed ? "true" : "false") << ", \"components\": " << in.components
        << ", \"boundary_loops\": " << in.boundary_loops << ", \"non_manifold_edges\": " << in.non_manifold_edges
-       << ", \"orientation\": " << json_string(VI::to_string(in.orientation))
-       << ", \"diagonal\": " << json_number(r.diagonal) << "},\n  \"iterations\": [";
+       << ", \"orientation\": " << json_string(VI::to_string(in.orientation)) << ", \"cavities\": " << in.cavities
+       << ", \"diagonal\": " << json_number(r.diagonal) << "},\n  \"orientation_handling\": "
+       << json_string(VI::to_string(r.orientation)) << ",\n  \"parts\": [";
+    for(std::size_t i = 0; i < r.parts.size(); ++i) {
+      const auto& p = r.parts[i];
+      os << (i ? ",\n    " : "\n    ") << "{\"part\": " << i << ", \"component\": " << p.component << ", \"faces\": " << p.faces
+         << ", \"closed\": " << (p.closed ? "true" : "false") << ", \"depth\": " << p.depth << ", \"crossings\": " << p.crossings
+         << ", \"turned\": " << (p.turned ? "true" : "false") << ", \"reason\": " << json_string(p.reason) << "}";
+    }
+    os << "\n  ],\n  \"warnings\": [";
+    for(std::size_t i = 0; i < r.warnings.size(); ++i) os << (i ? ", " : "") << json_string(r.warnings[i]);
+    os << "],\n  \"iterations\": [";
     for(std::size_t i = 0; i < r.iterations.size(); ++i) {
       const auto& it = r.iterations[i];
       os << (i ? ",\n    " : "\n    ") << "{\"iteration\": " << it.iteration << ", \"centers\": " << it.centers
@@ -69,7 +80,8 @@ int run(const std::vector<std::string>& args)
 {
   std::map<std::string, int> valued{{"-o", 1},        {"--tolerance", 1}, {"--max-centers", 1}, {"--max-iterations", 1}, {"--dense-limit", 1},
                                     {"--time-budget", 1}, {"--offset", 1}, {"--seed", 1},       {"--threads", 1},
-                                    {"--report", 1},  {"--mesh", 1},      {"--montage", 1}};
+                                    {"--report", 1},  {"--mesh", 1},      {"--montage", 1},
+                                    {varimp::orientation_flag(), 1}};
   valued.insert(varimp::meshing_flags().begin(), varimp::meshing_flags().end());
   const varimp::Arguments a(args, valued, {"--require-convergence", "--quiet", "--no-mesh-check"});
   a.expect_positional(1, "one MESH file");
@@ -91,6 +103,7 @@ int run(const std::vector<std::string>& args)
   const long seed = a.integer("--seed", 0), threads = a.integer("--threads", 0);
   if(seed < 0 || threads < 0) throw varimp::Usage_error("--seed and --threads must not be negative");
   o.seed(static_cast<unsigned long>(seed)).threads(int(threads)).mesh_check(!a.has("--no-mesh-check"));
+  o.oracle_options(varimp::oracle_options(a));
   VI::internal::check_fitting_options(o);  // refuse bad options before reading a large mesh
 
   const bool quiet = a.has("--quiet"), bar = !quiet && ::isatty(2);
@@ -109,14 +122,19 @@ int run(const std::vector<std::string>& args)
 
   const VI::Triangle_soup<K> soup = VI::read_triangle_soup<K>(a.positional()[0]);
   const auto t_oracle = std::chrono::steady_clock::now();
-  const VI::Mesh_oracle_3<VI::Triangle_soup<K>, K> oracle(soup);
+  const VI::Mesh_oracle_3<VI::Triangle_soup<K>, K> oracle(soup, o.oracle_options());
   const double oracle_build = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_oracle).count();
-  if(!quiet) std::cerr << a.positional()[0] << ": " << soup.facts.summary() << "\n";
+  if(!quiet) {
+    std::cerr << a.positional()[0] << ": " << oracle.facts().summary() << "\n";
+    varimp::print_orientation(std::cerr, oracle.parts());
+  }
 
   VI::Fitting_report report;
   const CGAL::Variational_implicit_function_3<K> f = CGAL::make_variational_implicit(oracle, o, &report);
   report.seconds_oracle += oracle_build;
   if(bar) std::fputc('\n', stderr);
+  if(!quiet)
+    for(const std::string& w : report.warnings) std::cerr << "warning: " << w << "\n";
   varimp::write_atomically(a.text("-o"), [&](const std::string& tmp) { VI::write_VIF(tmp, f); });
 
   double mesh_seconds = 0;
@@ -170,11 +188,12 @@ const varimp::Register_command reg("fit",
   {"  varimp fit MESH -o MODEL.vif [--tolerance REL] [--max-centers N] [--max-iterations K] [--time-budget SEC]\n"
    "             [--offset REL] [--seed S] [--threads T] [--require-convergence] [--report REPORT.json]\n"
    "             [--mesh OUT_MESH [--facet-distance REL] [--facet-size REL] [--angle DEG]] [--montage PICTURE.png]\n"
-   "             [--dense-limit N] [--no-mesh-check] [--quiet]\n"
+   "             [--dense-limit N] [--no-mesh-check] [--orientation MODE] [--quiet]\n"
    "      fit a variational implicit surface to a mesh (exit 3 with --require-convergence if not converged);\n"
    "      defaults: tolerance 1e-3, max-centers 50000, max-iterations 60, offset 0.01; up to dense-limit\n"
    "      (16000) centres the solve is dense, beyond it iterative (O(centres) memory); convergence is\n"
-   "      confirmed on the meshed zero set, every vertex measured (--no-mesh-check: on samples only)",
+   "      confirmed on the meshed zero set, every vertex measured (--no-mesh-check: on samples only)\n" +
+   std::string(varimp::orientation_help()),
    run});
 
 } // namespace

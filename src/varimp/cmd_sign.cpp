@@ -2,9 +2,11 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
 // varimp sign MESH POINTS.xyz: per point, the raw winding number (as the faces give it), the inside flag
-// after orientation handling, and the unsigned distance, one line each.
+// after orientation handling, and the unsigned distance, one line each. How the parts of the mesh were
+// oriented goes to stderr, so that stdout keeps its format.
 #include "cli.h"
 #include "command.h"
+#include "oracle_flags.h"
 
 #include <CGAL/Variational_implicit_3/Mesh_oracle_3.h>
 #include <CGAL/Variational_implicit_3/exceptions.h>
@@ -62,7 +64,8 @@ void append(std::string& out, double x)
 
 int run(const std::vector<std::string>& args)
 {
-  varimp::Arguments a(args, {}, {});
+  varimp::Arguments a(args, {{varimp::orientation_flag(), 1}}, {});
+  const VI::Mesh_oracle_options options = varimp::oracle_options(a);
   a.expect_positional(2, "MESH POINTS.xyz");
   VI::Triangle_soup<K> soup;
   {
@@ -78,7 +81,8 @@ int run(const std::vector<std::string>& args)
     std::cerr.rdbuf(saved);
   }
   const std::vector<K::Point_3> points = read_points(a.positional()[1]);
-  const VI::Mesh_oracle_3<> oracle(soup);
+  const VI::Mesh_oracle_3<> oracle(soup, options);
+  varimp::print_orientation(std::cerr, oracle.parts());
   const auto answers = oracle.queries(points);
   std::string out;
   out.reserve(answers.size() * 48);
@@ -94,6 +98,7 @@ int run(const std::vector<std::string>& args)
   return 0;
 }
 
-static varimp::Register_command reg("sign", {"  varimp sign MESH POINTS.xyz   winding number, inside (0|1), distance per point", run});
+static varimp::Register_command reg("sign", {std::string("  varimp sign MESH POINTS.xyz [--orientation MODE]   winding number, inside (0|1), distance per point\n") +
+                                                varimp::orientation_help(), run});
 
 } // namespace

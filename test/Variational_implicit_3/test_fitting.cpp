@@ -141,6 +141,54 @@ TEST(Fitting, OverlappingPartsGiveTheUnionWithoutInnerWalls)
   for(auto v : m.vertices()) ASSERT_LT(truth.distance(m.point(v)), 0.03 * r.diagonal) << m.point(v);
 }
 
+// A hollow ball (outer sphere outward, inner one inward: a solid with a cavity) and the same with a
+// ball loose in the cavity: the fit keeps the cavity and the ball, every part meshed.
+TEST(Fitting, HollowSolidsKeepTheirCavitiesAndLooseParts)
+{
+  const Soup hollow = merged(sphere(1.0, 24), reversed(sphere(0.7, 20)));
+  const Soup with_ball = merged(hollow, sphere(0.3, 12));
+  for(const Soup* s : {&hollow, &with_ball}) {
+    const bool ball = s == &with_ball;
+    VI::Fitting_report r;
+    const Function f = fit(*s, VI::Fitting_options().tolerance(3e-3), r);
+    EXPECT_TRUE(r.converged) << r.stop_reason << " max error " << r.max_error;
+    EXPECT_EQ(r.inner_triangles, 0u);  // the cavity's sheet separates: it is followed
+    EXPECT_TRUE(r.warnings.empty()) << r.warnings.front();
+    EXPECT_EQ(r.input.orientation, VI::Mesh_orientation::with_cavities);
+    EXPECT_EQ(r.input.cavities, 1u);
+    ASSERT_EQ(r.parts.size(), ball ? 3u : 2u);
+    EXPECT_EQ(f.inner_points().size(), r.parts.size());
+    for(const auto& p : f.inner_points()) EXPECT_LT(f(p), 0);
+    EXPECT_GT(f(Kernel::Point_3(0.4, 0, 0)), 0.05);  // in the cavity
+    EXPECT_LT(f(Kernel::Point_3(0.85, 0, 0)), -0.05); // in the wall
+    EXPECT_EQ(f(Kernel::Point_3(0, 0, 0)) < 0, ball);
+    Mesh m;
+    VI::mesh_implicit_surface(f, m);
+    EXPECT_TRUE(CGAL::is_closed(m));
+    EXPECT_EQ(components(m), r.parts.size());
+    EXPECT_EQ(euler(m), ball ? 6 : 4);
+    const Oracle truth(*s);
+    for(auto v : m.vertices()) ASSERT_LT(truth.distance(m.point(v)), 4e-3 * r.diagonal) << m.point(v);
+  }
+}
+
+// Under the per-component rule the cavity is an orientation mistake: filled, and the fit warns that
+// the inner shell, now with the inside on both sides, bounds nothing.
+TEST(Fitting, ShellThatBoundsNothingIsWarnedAbout)
+{
+  const Soup hollow = merged(sphere(1.0, 24), reversed(sphere(0.7, 20)));
+  VI::Fitting_report r;
+  fit(hollow, VI::Fitting_options().tolerance(5e-3).mesh_check(false).max_iterations(3), r);
+  EXPECT_TRUE(r.warnings.empty());
+  const Oracle per(hollow, VI::Mesh_oracle_options().orientation(VI::Orientation_handling::per_component));
+  VI::Fitting_report q;
+  CGAL::make_variational_implicit(per, VI::Fitting_options().tolerance(5e-3).mesh_check(false).max_iterations(3), &q);
+  ASSERT_EQ(q.warnings.size(), 1u);
+  EXPECT_NE(q.warnings[0].find("closed shell 1"), std::string::npos) << q.warnings[0];
+  EXPECT_EQ(q.orientation, VI::Orientation_handling::per_component);
+  EXPECT_GT(q.inner_triangles, 0u);
+}
+
 TEST(Fitting, InsideOutInputGivesTheSameInside)
 {
   const Soup s = reversed(sphere(1.0, 24));
@@ -284,6 +332,7 @@ TEST(Fitting, FaceGraphInputs)
   CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(s.points, polygons, m);
   VI::Fitting_report r;
   const Function f = CGAL::make_variational_implicit(m, VI::Fitting_options().tolerance(3e-3), &r);
+  EXPECT_EQ(r.orientation, VI::Orientation_handling::nesting);
   EXPECT_TRUE(r.converged);
   EXPECT_EQ(r.input.faces, s.triangles.size());
   EXPECT_LT(f(Kernel::Point_3(10, 0, 0)), -1.0);  // deep inside f is smooth, not a distance

@@ -385,21 +385,20 @@ TEST(Orientation, InsideOutMeshKeepsTheRightInside)
   EXPECT_GT(checked, 1000u);
 }
 
-TEST(Orientation, ComponentsAndNestedShells)
+TEST(Orientation, PerComponentFillsNestedShellsAndGlobalKeepsThem)
 {
-  // outward unit sphere with an inward sphere of radius 0.5 inside (a cavity, or an orientation mistake)
+  // outward unit sphere with an inward sphere of radius 0.5 inside, and a separate inverted sphere
   Soup outer = icosphere(3), inner = icosphere(3, 0.5), far = icosphere(2, 0.5, Point(3, 0, 0));
   invert(inner);
-  invert(far); // a separate inverted component
+  invert(far);
   Soup s = outer;
   append(s, inner);
   append(s, far);
-  Oracle per(s.points, s.tris);
+  Oracle per(s.points, s.tris, VI::Mesh_oracle_options().orientation(VI::Orientation_handling::per_component));
   Oracle glob(s.points, s.tris, VI::Mesh_oracle_options().orientation(VI::Orientation_handling::global));
   EXPECT_EQ(per.number_of_components(), 3u);
-  EXPECT_EQ(per.facts().orientation, VI::Mesh_orientation::mixed);
   EXPECT_EQ(per.facts().inward_components, 2u);
-  EXPECT_TRUE(per.is_inside(Point(0, 0, 0)));    // flipped back: filled
+  EXPECT_TRUE(per.is_inside(Point(0, 0, 0)));    // each component turned outward: filled
   EXPECT_TRUE(per.is_inside(Point(0.75, 0, 0)));
   EXPECT_TRUE(per.is_inside(Point(3, 0, 0)));
   EXPECT_FALSE(per.is_inside(Point(1.5, 0, 0)));
@@ -413,6 +412,194 @@ TEST(Orientation, ComponentsAndNestedShells)
   std::vector<int> seen(3, 0);
   for(std::size_t c : per.components()) seen.at(c) = 1;
   EXPECT_EQ(seen, std::vector<int>(3, 1));
+}
+
+// ---------------------------------------------------------------- orientation by nesting (the default)
+
+// A hollow ball: the unit sphere and a sphere of radius 0.7 inside it, each facing as `outer_out` and
+// `inner_out` say.
+Soup hollow_ball(bool outer_out = true, bool inner_out = false)
+{
+  Soup s = icosphere(3), inner = icosphere(3, 0.7);
+  if(!outer_out) invert(s);
+  if(!inner_out) invert(inner);
+  append(s, inner);
+  return s;
+}
+
+TEST(Nesting, HollowBallKeepsItsCavity)
+{
+  const Soup s = hollow_ball();
+  const Oracle o(s.points, s.tris);
+  EXPECT_EQ(o.options().orientation(), VI::Orientation_handling::nesting);
+  EXPECT_FALSE(o.is_inside(Point(0, 0, 0)));  // the cavity's centre (today's filling: inside)
+  EXPECT_NEAR(o.exact_winding_numbers(Point(0, 0, 0)).second, 0.0, 1e-9);
+  EXPECT_TRUE(o.is_inside(Point(0.85, 0, 0)));
+  EXPECT_TRUE(o.is_inside(Point(0, -0.85, 0)));
+  EXPECT_FALSE(o.is_inside(Point(0.5, 0.2, 0)));
+  EXPECT_FALSE(o.is_inside(Point(1.2, 0, 0)));
+  EXPECT_LT(o.signed_distance(Point(0.85, 0, 0)), 0);
+  EXPECT_GT(o.signed_distance(Point(0.3, 0, 0)), 0);
+  ASSERT_EQ(o.parts().size(), 2u);
+  EXPECT_TRUE(o.parts()[0].closed);
+  EXPECT_EQ(o.parts()[0].depth, 0u);
+  EXPECT_EQ(o.parts()[1].depth, 1u);
+  EXPECT_FALSE(o.parts()[0].turned);
+  EXPECT_FALSE(o.parts()[1].turned);
+  EXPECT_NE(o.parts()[1].reason.find("cavity"), std::string::npos) << o.parts()[1].reason;
+  EXPECT_EQ(o.facts().orientation, VI::Mesh_orientation::with_cavities);
+  EXPECT_EQ(o.facts().cavities, 1u);
+  EXPECT_NE(o.facts().summary().find("with cavities (1 cavity)"), std::string::npos) << o.facts().summary();
+  // read alone, the facts know no nesting
+  EXPECT_EQ(VI::clean_triangle_soup(s.points, s.tris).facts.orientation, VI::Mesh_orientation::mixed);
+}
+
+// Whatever way the two spheres face, nesting gives the hollow ball; per component gets it right only
+// where each sphere already faced as it should or the cavity was wanted filled.
+TEST(Nesting, EveryOrientationOfTheShellsGivesTheHollowBall)
+{
+  const double gap = 0.03;
+  const auto points = random_points(quick() ? 1500 : 6000, CGAL::Bbox_3(-1, -1, -1, 1, 1, 1), 1.3, 23);
+  for(int variant = 0; variant < 4; ++variant) {
+    const bool outer_out = variant & 1, inner_out = (variant & 2) != 0;
+    const Soup s = hollow_ball(outer_out, inner_out);
+    const Oracle o(s.points, s.tris);
+    std::size_t checked = 0, wrong = 0;
+    for(const Point& p : points) {
+      const double r = std::sqrt(CGAL::to_double(p.x() * p.x() + p.y() * p.y() + p.z() * p.z()));
+      if(std::abs(r - 1.0) < gap || std::abs(r - 0.7) < gap) continue;
+      ++checked;
+      wrong += o.is_inside(p) != (r > 0.7 && r < 1.0) ? 1 : 0;
+    }
+    EXPECT_GT(checked, points.size() / 2);
+    EXPECT_EQ(wrong, 0u) << "outer " << (outer_out ? "outward" : "inward") << ", inner " << (inner_out ? "outward" : "inward");
+    EXPECT_EQ(o.parts()[0].turned, !outer_out);
+    EXPECT_EQ(o.parts()[1].turned, inner_out);  // two outward nested shells: the inner one becomes the cavity
+    EXPECT_EQ(o.facts().orientation, outer_out && !inner_out ? VI::Mesh_orientation::with_cavities
+                                     : outer_out == inner_out ? (outer_out ? VI::Mesh_orientation::outward : VI::Mesh_orientation::inward)
+                                                              : VI::Mesh_orientation::mixed);
+    EXPECT_EQ(o.facts().cavities, 1u);
+  }
+  // only the outer sphere inverted: per component turns both outward and fills the cavity
+  const Soup s = hollow_ball(false, false);
+  const Oracle per(s.points, s.tris, VI::Mesh_oracle_options().orientation(VI::Orientation_handling::per_component));
+  EXPECT_TRUE(per.is_inside(Point(0, 0, 0)));
+}
+
+// A patch of the cavity's faces inverted: turned back within its shell before nesting decides.
+TEST(Nesting, InvertedFacePatchOnTheCavityIsRepaired)
+{
+  Soup s = hollow_ball();
+  const std::size_t first_inner = icosphere(3).tris.size();
+  for(std::size_t i = first_inner; i < first_inner + 64; ++i) std::swap(s.tris[i][1], s.tris[i][2]);  // one of the 20 original faces
+  const Oracle o(s.points, s.tris);
+  EXPECT_EQ(o.facts().minority_faces, 64u);
+  EXPECT_FALSE(o.is_inside(Point(0, 0, 0)));
+  EXPECT_TRUE(o.is_inside(Point(0.85, 0, 0)));
+  for(const Point& p : {Point(0, 0.5, 0), Point(0, 0, -0.5), Point(-0.4, 0.3, 0.1)}) EXPECT_FALSE(o.is_inside(p));
+  for(const Point& p : {Point(0, 0.85, 0), Point(0, 0, -0.85), Point(-0.6, 0.5, 0.2)}) EXPECT_TRUE(o.is_inside(p));
+  EXPECT_EQ(o.facts().orientation, VI::Mesh_orientation::mixed);  // as given: inconsistent edges
+  EXPECT_EQ(o.facts().cavities, 1u);
+}
+
+TEST(Nesting, BallLooseInTheCavityStaysABall)
+{
+  for(bool ball_out : {true, false}) {
+    Soup s = hollow_ball(), ball = icosphere(2, 0.3);
+    if(!ball_out) invert(ball);
+    append(s, ball);
+    const Oracle o(s.points, s.tris);
+    EXPECT_TRUE(o.is_inside(Point(0, 0, 0))) << "ball " << (ball_out ? "outward" : "inward");
+    EXPECT_TRUE(o.is_inside(Point(0.2, 0, 0)));
+    EXPECT_FALSE(o.is_inside(Point(0.5, 0, 0)));  // the cavity around the ball
+    EXPECT_TRUE(o.is_inside(Point(0.85, 0, 0)));
+    ASSERT_EQ(o.parts().size(), 3u);
+    EXPECT_EQ(o.parts()[2].depth, 2u);
+    EXPECT_EQ(o.parts()[2].turned, !ball_out);
+  }
+}
+
+// The ball touches its cavity at one vertex: one component (faces sharing a vertex), two shells.
+TEST(Nesting, BallTouchingItsCavityAtOneVertexIsItsOwnShell)
+{
+  Soup s = hollow_ball(), ball = icosphere(1, 0.2);
+  const Point contact = s.points[icosphere(3).points.size()];  // the inner sphere's first vertex
+  const K::Vector_3 u = (contact - CGAL::ORIGIN) / std::sqrt(CGAL::to_double((contact - CGAL::ORIGIN).squared_length()));
+  for(Point& p : ball.points) p = p + 0.5 * u;
+  ball.points[0] = contact;  // icosphere's first vertex lies along u too: now exactly the cavity's
+  append(s, ball);
+  const Oracle o(s.points, s.tris);
+  EXPECT_EQ(o.number_of_components(), 2u);
+  ASSERT_EQ(o.parts().size(), 3u);
+  EXPECT_EQ(o.parts()[2].depth, 2u);
+  EXPECT_EQ(o.parts()[2].crossings, 0u);
+  EXPECT_TRUE(o.is_inside(CGAL::ORIGIN + 0.5 * u));   // in the ball
+  EXPECT_FALSE(o.is_inside(CGAL::ORIGIN - 0.5 * u));  // in the cavity
+  EXPECT_TRUE(o.is_inside(CGAL::ORIGIN - 0.85 * u));  // in the wall
+  // per component sees one component of negative volume and turns it whole: the cavity fills
+  const Oracle per(s.points, s.tris, VI::Mesh_oracle_options().orientation(VI::Orientation_handling::per_component));
+  EXPECT_TRUE(per.is_inside(CGAL::ORIGIN - 0.5 * u));
+}
+
+// A scan whose skin has a hole still contains what is inside it (the winding number says so).
+TEST(Nesting, OpenContainerStillNests)
+{
+  Soup outer = icosphere(3), inner = icosphere(3, 0.5);
+  Soup s;
+  s.points = outer.points;
+  for(std::size_t i = 0; i < outer.tris.size(); ++i)
+    if(i % 200 != 7) s.tris.push_back(outer.tris[i]);  // a few holes in the skin
+  append(s, inner);  // outward: nesting makes it the cavity
+  const Oracle o(s.points, s.tris);
+  ASSERT_EQ(o.parts().size(), 2u);
+  EXPECT_FALSE(o.parts()[0].closed);
+  EXPECT_EQ(o.parts()[1].depth, 1u);
+  EXPECT_TRUE(o.parts()[1].turned);
+  EXPECT_FALSE(o.is_inside(Point(0, 0, 0)));
+  EXPECT_TRUE(o.is_inside(Point(0.75, 0, 0)));
+}
+
+// A bubble inside a torus's tube is a cavity; the same bubble with a spike through the tube's wall
+// crosses it: no nesting, so it is turned outward and unites with the torus.
+TEST(Nesting, CrossingShellsHaveNoNesting)
+{
+  for(bool spike : {false, true}) {
+    Soup s = torus(48, 24), bubble = icosphere(2, 0.2, Point(1, 0, 0));
+    invert(bubble);
+    if(spike) {
+      std::size_t inmost = 0;
+      for(std::size_t i = 1; i < bubble.points.size(); ++i)
+        if(bubble.points[i].x() < bubble.points[inmost].x()) inmost = i;
+      bubble.points[inmost] = Point(0.55, 0, 0);  // into the torus's hole (the tube's wall is at x = 0.65)
+    }
+    append(s, bubble);
+    const Oracle o(s.points, s.tris);
+    ASSERT_EQ(o.parts().size(), 2u);
+    EXPECT_EQ(o.parts()[1].depth, spike ? 0u : 1u);
+    EXPECT_EQ(o.parts()[1].crossings, spike ? 1u : 0u);
+    EXPECT_EQ(o.parts()[1].turned, spike);
+    EXPECT_EQ(o.is_inside(Point(1, 0, 0)), spike) << (spike ? "with" : "without") << " the spike";
+  }
+}
+
+// The shell's exact triangle test, on its own: a sphere pushed through another's wall intersects it;
+// one inside it, or touching it at a shared vertex, does not.
+TEST(Nesting, PartsIntersectOnlyWhereTrianglesCross)
+{
+  auto intersect = [](const Soup& s) {
+    std::vector<std::array<double, 3>> xyz;
+    for(const Point& p : s.points) xyz.push_back({p.x(), p.y(), p.z()});
+    VI::internal::Soup_topology T = VI::internal::analyze_soup(xyz.size(), [&](std::size_t i) { return xyz[i]; }, s.tris);
+    const VI::internal::Soup_parts parts = VI::internal::split_into_parts(xyz, s.tris, T);
+    EXPECT_EQ(parts.info.size(), 2u);
+    return VI::internal::parts_intersect<K>(s.points, s.tris, T.welded, parts, 0, 1);
+  };
+  Soup a = icosphere(2), inside = icosphere(2, 0.5), through = icosphere(2, 0.5, Point(0.8, 0, 0));
+  Soup s1 = a, s2 = a;
+  append(s1, inside);
+  append(s2, through);
+  EXPECT_FALSE(intersect(s1));
+  EXPECT_TRUE(intersect(s2));
 }
 
 TEST(Orientation, HolesAndFlippedFacesDegradeGracefully)
@@ -616,6 +803,26 @@ TEST(RealMeshes, PunchedAndFlippedKeepsTheInside)
     agree += ii[i] == ib[i] ? 1 : 0;
   }
   EXPECT_GE(double(agree), 0.999 * double(n)) << agree << " / " << n;
+}
+
+// Nesting changes an input only where a closed shell lies inside another part: on the shared meshes
+// (ogre's 44 crossing parts included) it gives the triangle signs of the per-component repair.
+TEST(RealMeshes, NestingChangesNothingWithoutNestedShells)
+{
+  std::size_t checked = 0;
+  for(const char* name : {"ogre.obj", "teapot.obj", "beetle.obj", "horse.ply", "spot.obj", "stanford-bunny.obj"}) {
+    if(!have_mesh(name)) continue;
+    ++checked;
+    const Loaded l = load(name);
+    const Oracle nesting(l.soup);
+    const Oracle per(l.soup, VI::Mesh_oracle_options().orientation(VI::Orientation_handling::per_component));
+    std::size_t nested = 0;
+    for(const auto& p : nesting.parts()) nested += p.depth > 0 ? 1 : 0;
+    EXPECT_EQ(nested, 0u) << name;
+    EXPECT_EQ(nesting.triangle_signs(), per.triangle_signs()) << name;
+    EXPECT_EQ(nesting.facts().cavities, 0u) << name;
+  }
+  if(!checked) GTEST_SKIP() << "shared meshes folder missing";
 }
 
 TEST(RealMeshes, FlawedMeshesReadWithTheirFacts)

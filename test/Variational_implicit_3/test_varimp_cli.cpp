@@ -120,6 +120,50 @@ TEST_F(Cli, UnreachableToleranceIsReportedAndOnlyFailsWhenRequired)
   EXPECT_TRUE(exists(model));  // the best model reached is still written
 }
 
+// sign keeps its three columns on stdout; how the parts were oriented goes to stderr. The cavity of a
+// hollow ball is outside by default and filled with --orientation per-component.
+TEST_F(Cli, SignKeepsCavitiesAndTellsWhyOnStderr)
+{
+  const std::string mesh = off("hollow.off", merged(sphere(1.0, 16), reversed(sphere(0.7, 12))));
+  const std::string points = file("q.xyz", "0 0 0\n0.85 0 0\n2 0 0\n");
+  auto inside_flags = [](const std::string& out) {
+    std::istringstream in(out);
+    std::string flags;
+    double w, d;
+    int inside;
+    while(in >> w >> inside >> d) flags += char('0' + inside);
+    return flags;
+  };
+  const Result r = run("sign " + mesh + " " + points);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(inside_flags(r.out), "010");
+  EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 3);
+  EXPECT_NE(r.err.find("closed shell 1"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("cavity"), std::string::npos) << r.err;
+  const Result per = run("sign " + mesh + " " + points + " --orientation per-component");
+  ASSERT_EQ(per.status, 0) << per.err;
+  EXPECT_EQ(inside_flags(per.out), "110");
+  EXPECT_NE(per.err.find("turned"), std::string::npos) << per.err;
+  expect_clean_failure(run("sign " + mesh + " " + points + " --orientation sideways"), 2, "--orientation");
+}
+
+TEST_F(Cli, FitReportsHowThePartsWereOriented)
+{
+  const std::string mesh = off("hollow.off", merged(sphere(1.0, 16), reversed(sphere(0.7, 12))));
+  const std::string model = dir + "/h.vif", report = dir + "/h.json";
+  const Result r = run("fit " + mesh + " -o " + model + " --tolerance 1e-2 --no-mesh-check --max-iterations 2 --report " + report);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.err.find("orientation with cavities (1 cavity)"), std::string::npos) << r.err;
+  const std::string json = slurp(report);
+  for(const char* key : {"\"orientation\": \"with cavities\"", "\"cavities\": 1", "\"orientation_handling\": \"nesting\"",
+                         "\"parts\": [", "\"depth\": 1", "\"warnings\": []"})
+    EXPECT_NE(json.find(key), std::string::npos) << key << "\n" << json;
+  const Result per = run("fit " + mesh + " -o " + model + " --tolerance 1e-2 --no-mesh-check --max-iterations 2 --orientation per-component --report " + report);
+  ASSERT_EQ(per.status, 0) << per.err;
+  EXPECT_NE(per.err.find("warning: closed shell 1"), std::string::npos) << per.err;
+  EXPECT_NE(slurp(report).find("\"orientation_handling\": \"per-component\""), std::string::npos);
+}
+
 TEST_F(Cli, BadMeshesGetOneLineAndNoOutput)
 {
   const std::string model = dir + "/m.vif";

@@ -7,6 +7,7 @@
 #define CGAL_VARIATIONAL_IMPLICIT_3_FITTING_OPTIONS_H
 
 #include <CGAL/Variational_implicit_3/Cubic_rbf_model.h>
+#include <CGAL/Variational_implicit_3/Mesh_oracle_options.h>
 #include <CGAL/Variational_implicit_3/read_triangle_soup.h>
 
 #include <array>
@@ -48,7 +49,10 @@ struct Fitting_error_location
 /// What `make_variational_implicit()` did.
 struct Fitting_report
 {
-  Mesh_facts input;                          ///< facts of the input mesh
+  Mesh_facts input;                          ///< facts of the input mesh (as the oracle refines them: cavities)
+  Orientation_handling orientation = Orientation_handling::nesting; ///< the oracle's orientation handling
+  std::vector<Part_orientation> parts;       ///< how the oracle oriented each part of the input, and why
+  std::vector<std::string> warnings;         ///< what the user should know about the input or the result, one sentence each
   double diagonal = 0;                       ///< the input's bounding-box diagonal (user units)
   std::vector<Fitting_iteration> iterations; ///< one entry per iteration
   std::size_t centers = 0;                   ///< centres of the result
@@ -99,6 +103,10 @@ public:
   Fitting_options& time_budget(double s) { time_budget_ = s; return *this; }
   /// Distance of the off-surface constraints from the surface (default 0.01).
   Fitting_options& offset(double d) { offset_ = d; return *this; }
+  /// The oracle's options (orientation handling, winding-number accuracy) when
+  /// `make_variational_implicit()` builds the oracle from a mesh; the overload that takes an oracle
+  /// uses that oracle's own. Default `Mesh_oracle_options()`.
+  Fitting_options& oracle_options(const Mesh_oracle_options& o) { oracle_options_ = o; return *this; }
   /// Seed of the random sampling (default 0); the same seed gives the same result.
   Fitting_options& seed(unsigned long s) { seed_ = s; return *this; }
   /// Threads for TBB and OpenBLAS together; 0 (default) leaves both as they are.
@@ -134,6 +142,7 @@ public:
   int threads() const { return threads_; }                       ///< see the setter
   const Callback& callback() const { return callback_; }         ///< see the setter
   bool mesh_check() const { return mesh_check_; }                ///< see the setter
+  const Mesh_oracle_options& oracle_options() const { return oracle_options_; } ///< see the setter
 
 private:
   double tolerance_ = 1e-3;
@@ -145,6 +154,7 @@ private:
   unsigned long seed_ = 0;
   int threads_ = 0;
   bool mesh_check_ = true;
+  Mesh_oracle_options oracle_options_;
   Callback callback_;
   Model_callback model_callback_;
 };

@@ -8,10 +8,12 @@
 #ifndef CGAL_VARIATIONAL_IMPLICIT_3_MESH_ORACLE_3_H
 #define CGAL_VARIATIONAL_IMPLICIT_3_MESH_ORACLE_3_H
 
+#include <CGAL/Variational_implicit_3/Mesh_oracle_options.h>
 #include <CGAL/Variational_implicit_3/exceptions.h>
 #include <CGAL/Variational_implicit_3/read_triangle_soup.h>
 #include <CGAL/Variational_implicit_3/internal/Closest_point_tree.h>
 #include <CGAL/Variational_implicit_3/internal/Fast_winding_number.h>
+#include <CGAL/Variational_implicit_3/internal/Part_nesting.h>
 #include <CGAL/Variational_implicit_3/internal/Soup_topology.h>
 
 #include <CGAL/AABB_traits.h>
@@ -43,49 +45,6 @@
 
 namespace CGAL {
 namespace Variational_implicit_3 {
-
-/// \ingroup PkgVariationalImplicit3Ref
-/// How the oracle turns the faces' orientation into an inside.
-enum class Orientation_handling
-{
-  /// Trust the faces: inside is where the raw winding number is >= 1/2 (an inside-out mesh is all
-  /// outside).
-  as_given,
-  /// Fix minority faces (see `Mesh_oracle_3`), then flip every face if the whole mesh encloses
-  /// negative volume. Keeps intended cavities (inward inner shells) as cavities.
-  global,
-  /// Fix minority faces, then flip each connected component that encloses negative volume (the
-  /// default): inside-out meshes and single inverted shells are repaired; an inward inner shell is
-  /// taken as an orientation mistake and filled, not as a cavity.
-  per_component
-};
-
-/// \ingroup PkgVariationalImplicit3Ref
-/// Options of `Mesh_oracle_3` that CGAL's named parameters do not cover; fluent setters.
-class Mesh_oracle_options
-{
-public:
-  /// Orientation handling (default `Orientation_handling::per_component`).
-  Mesh_oracle_options& orientation(Orientation_handling o) { orientation_ = o; return *this; }
-  /// Far-field acceptance ratio beta of the fast winding number: a tree node is summed by its
-  /// expansion when the query is farther than beta times its radius from its centre (default 2;
-  /// larger is slower and more accurate). Must be > 1.
-  Mesh_oracle_options& winding_number_beta(double b) { beta_ = b; return *this; }
-  /// Evaluate winding numbers by the exact sum over all triangles (slow; for checks). Default false.
-  Mesh_oracle_options& exact_winding_number(bool e) { exact_ = e; return *this; }
-
-  /// \name Getters
-  /// @{
-  Orientation_handling orientation() const { return orientation_; } ///< see the setter
-  double winding_number_beta() const { return beta_; }               ///< see the setter
-  bool exact_winding_number() const { return exact_; }               ///< see the setter
-  /// @}
-
-private:
-  Orientation_handling orientation_ = Orientation_handling::per_component;
-  double beta_ = 2.0;
-  bool exact_ = false;
-};
 
 namespace internal {
 
@@ -146,16 +105,22 @@ void parallel_for_index(std::size_t n, const F& f, std::size_t grain = 256)
 ///   Answers are deterministic (sequential per query; batches write each answer in place).
 /// - Inside means oriented winding number >= 1/2.
 ///
-/// **Orientation handling** (`Orientation_handling`, default per component). `winding_number()`
-/// is the raw value the faces give (about -1 inside an inside-out mesh). `is_inside()`,
-/// `signed_distance()` and `oriented_winding_number()` use per-triangle signs: (1) within each patch
-/// of faces connected through two-face edges, orientation is propagated and faces disagreeing with
-/// the area majority of their patch (a few flipped faces) are flipped back; (2) each connected
-/// component enclosing negative signed volume after that (inside-out, like horse.ply) is flipped.
+/// **Orientation handling** (`Orientation_handling`, default by nesting). `winding_number()` is the
+/// raw value the faces give (about -1 inside an inside-out mesh). `is_inside()`, `signed_distance()`
+/// and `oriented_winding_number()` use per-triangle signs: (1) within each patch of faces connected
+/// through two-face edges, orientation is propagated and faces disagreeing with the area majority of
+/// their patch (a few flipped faces) are flipped back; (2) the input is split into parts — its closed
+/// shells, and per connected component the faces in no closed shell (`parts()`) — and each part is
+/// turned as the mode says: by default a closed shell faces outward when an even number of other
+/// parts contain it and inward when an odd number do (a hollow solid keeps its cavity, a ball loose in
+/// it stays a ball, an inside-out mesh like horse.ply is repaired), and every other part faces so that
+/// it encloses positive volume. Parts that intersect each other (ogre's crossing limbs) have no
+/// nesting: each faces outward and their insides unite (w = 2 is inside). `parts()` says what each
+/// part got and why.
 /// Degradation: a flipped face that is its own patch (isolated by non-manifold edges) is not
 /// repaired; it then perturbs w by at most 2 * (its solid angle) / 4 pi, i.e. only near itself.
 /// Near holes the winding number drifts smoothly between 0 and 1; `is_ambiguous()` flags such
-/// answers so that callers can skip them. Nested outward shells are unioned (w = 2 is inside).
+/// answers so that callers can skip them.
 ///
 /// Side_of_triangle_mesh is not used as a fast path: the hierarchical winding number was already
 /// fast enough and has no failure mode on points near edges of self-intersecting meshes.
@@ -204,6 +169,8 @@ private:
     Triangle_soup<Gt> soup;
     std::vector<std::size_t> component;
     std::size_t number_of_components = 0;
+    std::vector<std::size_t> part;
+    std::vector<Part_orientation> parts;
     std::vector<signed char> sign;
     std::vector<char> component_flipped;
     CGAL::Bbox_3 bbox;
@@ -263,8 +230,12 @@ public:
   std::size_t component(std::size_t t) const { return d_->component[t]; }
   const std::vector<std::size_t>& components() const { return d_->component; }        ///< per-triangle component indices
   std::size_t number_of_components() const { return d_->number_of_components; }       ///< component count
-  /// Whether component `c` was found inside-out and flipped (always false with `as_given`).
+  /// Whether some part of component `c` was turned as a whole (always false with `as_given`).
   bool is_component_flipped(std::size_t c) const { return d_->component_flipped[c] != 0; }
+  /// Part index of triangle `t`: the closed shell it belongs to, or its component's other faces.
+  std::size_t part(std::size_t t) const { return d_->part[t]; }
+  /// How each part was oriented and why (nesting depth, crossings, turned), indexed by `part()`.
+  const std::vector<Part_orientation>& parts() const { return d_->parts; }
   /// Per-triangle sign (+1 or -1) used for the oriented winding number.
   const std::vector<signed char>& triangle_signs() const { return d_->sign; }
   const Mesh_oracle_options& options() const { return d_->options; }                   ///< options in use
@@ -504,32 +475,26 @@ private:
                  dz = d->bbox.zmax() - d->bbox.zmin();
     d->diagonal = FT(std::sqrt(dx * dx + dy * dy + dz * dz));
 
-    // orientation signs
+    // orientation signs, by parts
+    std::vector<std::array<double, 3>> xyz(P.size());
+    for(std::size_t i = 0; i < P.size(); ++i) xyz[i] = internal::xyz(P[i]);
+    internal::Soup_parts parts = internal::split_into_parts(xyz, tris, T);
+    internal::measure_nesting<Gt>(P, xyz, tris, T, parts);
+    d->sign = internal::orientation_signs(options.orientation(), T, parts);
     d->component = T.component;
     d->number_of_components = T.number_of_components;
     d->component_flipped.assign(T.number_of_components, 0);
-    d->sign.assign(tris.size(), 1);
-    if(options.orientation() != Orientation_handling::as_given) {
-      double total = 0;
-      for(double v : T.component_volume_fixed) total += v;
-      for(std::size_t c = 0; c < T.number_of_components; ++c) {
-        const double s = T.component_scale[c], tiny = 1e-9 * s * s * s;
-        if(options.orientation() == Orientation_handling::per_component)
-          d->component_flipped[c] = T.component_volume_fixed[c] < -tiny ? 1 : 0;
-        else
-          d->component_flipped[c] = total < 0 ? 1 : 0;
-      }
-      for(std::size_t t = 0; t < tris.size(); ++t)
-        d->sign[t] = static_cast<signed char>(T.consistent[t] * (d->component_flipped[d->component[t]] ? -1 : 1));
-    }
+    for(const Part_orientation& p : parts.info)
+      if(p.turned) d->component_flipped[p.component] = 1;
+    internal::describe_cavities(parts.info, d->soup.facts);
+    d->part = std::move(parts.part);
+    d->parts = std::move(parts.info);
 
     // triangles for CGAL's AABB tree (built on demand)
     d->triangles3.reserve(tris.size());
     for(const auto& t : tris) d->triangles3.emplace_back(P[t[0]], P[t[1]], P[t[2]]);
 
     // closest-point and winding-number hierarchies
-    std::vector<std::array<double, 3>> xyz(P.size());
-    for(std::size_t i = 0; i < P.size(); ++i) xyz[i] = internal::xyz(P[i]);
     d->cpt.build(xyz, tris);
     d->fwn.build(xyz, tris, d->sign, options.winding_number_beta());
     d_ = std::move(d);

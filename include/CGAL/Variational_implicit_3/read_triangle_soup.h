@@ -35,17 +35,19 @@ enum class Mesh_orientation
   outward,      ///< consistent, and every component encloses positive volume (normals point out)
   inward,       ///< consistent, and every component encloses negative volume (inside-out, like horse.ply)
   mixed,        ///< some edges join faces of opposite orientation, or components disagree
-  undetermined  ///< some component encloses no measurable volume (flat or open patches)
+  undetermined, ///< some component encloses no measurable volume (flat or open patches)
+  with_cavities ///< consistent, and every closed shell faces as its nesting asks, some inward: a hollow solid (decided by `Mesh_oracle_3`, which knows the nesting; `read_triangle_soup()` alone says `mixed`)
 };
 
 /// \ingroup PkgVariationalImplicit3Ref
-/// The name of an orientation: "outward", "inward", "mixed" or "undetermined".
+/// The name of an orientation: "outward", "inward", "mixed", "undetermined" or "with cavities".
 inline const char* to_string(Mesh_orientation o)
 {
   switch(o) {
     case Mesh_orientation::outward: return "outward";
     case Mesh_orientation::inward: return "inward";
     case Mesh_orientation::mixed: return "mixed";
+    case Mesh_orientation::with_cavities: return "with cavities";
     default: return "undetermined";
   }
 }
@@ -72,6 +74,7 @@ struct Mesh_facts
   std::size_t minority_faces = 0;        ///< faces oriented against the (area) majority of their patch
   std::size_t components = 0;            ///< connected components (faces sharing a vertex)
   std::size_t inward_components = 0;     ///< components enclosing negative volume (after minority fix)
+  std::size_t cavities = 0;              ///< closed shells inside an odd number of other parts, which the default orientation handling makes cavities (counted by `Mesh_oracle_3`; 0 from `read_triangle_soup()`)
   bool closed = false;                   ///< no boundary edge and no non-manifold edge
   bool polygon_mesh = false;             ///< the cleaned soup is a valid polygon mesh (Surface_mesh-convertible)
   Mesh_orientation orientation = Mesh_orientation::undetermined; ///< as the faces give it
@@ -85,6 +88,7 @@ struct Mesh_facts
     s << faces << " faces, " << (closed ? "closed" : "open") << ", " << boundary_loops << " boundary loops, "
       << components << " components, non-manifold " << non_manifold_edges << " edges / " << non_manifold_vertices
       << " vertices, orientation " << to_string(orientation);
+    if(cavities) s << " (" << cavities << (cavities > 1 ? " cavities)" : " cavity)");
     if(degenerate_faces) s << ", " << degenerate_faces << " degenerate faces dropped";
     if(unreferenced_vertices) s << ", " << unreferenced_vertices << " unreferenced vertices ignored";
     return s.str();

@@ -111,6 +111,8 @@ public:
     const Thread_limit limit(options_.threads());
     report_ = Fitting_report();
     report_.input = oracle_.facts();
+    report_.orientation = oracle_.options().orientation();
+    report_.parts = oracle_.parts();
     report_.diagonal = diagonal_;
     tol_ = options_.tolerance();
     delta_ = options_.offset();
@@ -119,6 +121,7 @@ public:
 
     const auto t_oracle = Clock::now();
     std::vector<char> separating = separating_triangles();
+    warn_of_shells_bounding_nothing(separating);
     if(std::find(separating.begin(), separating.end(), char(1)) == separating.end()) separating.clear();  // all, then
     Surface_sampler sampler(points_, oracle_.triangles(), oracle_.triangle_signs(), separating);
     report_.inner_triangles = oracle_.triangles().size() - sampler.number_of_separating_triangles();
@@ -323,6 +326,22 @@ private:
     std::vector<char> separating(tris.size());
     for(std::size_t t = 0; t < tris.size(); ++t) separating[t] = char(inside[2 * t] != inside[2 * t + 1]);
     return separating;
+  }
+
+  // A closed shell of the input most of whose faces have the inside on both sides (say, a shell inside
+  // a solid that the orientation handling did not make a cavity) bounds nothing: the fit drops it.
+  void warn_of_shells_bounding_nothing(const std::vector<char>& separating)
+  {
+    const auto& parts = oracle_.parts();
+    std::vector<std::size_t> separating_faces(parts.size(), 0);
+    for(std::size_t t = 0; t < separating.size(); ++t) separating_faces[oracle_.part(t)] += separating[t] ? 1 : 0;
+    for(std::size_t p = 0; p < parts.size(); ++p)
+      if(parts[p].closed && 2 * separating_faces[p] < parts[p].faces) {
+        std::ostringstream s;
+        s << "closed shell " << p << " (" << parts[p].faces << " faces, " << parts[p].reason << ") has the inside on both sides of "
+          << parts[p].faces - separating_faces[p] << " of its faces: it bounds nothing and is not followed";
+        report_.warnings.push_back(s.str());
+      }
   }
 
   // The grid of exact signed distances that checks the zero set against the mesh (Validation_grid.h):
@@ -805,16 +824,17 @@ private:
     }
   }
 
-  // One point with f < 0 per component of the input (normalized coordinates): the most negative of
-  // points just inside up to 64 of its triangles. These seed the meshers.
+  // One point with f < 0 per part of the input (normalized coordinates; a part is a closed shell or
+  // a component's other faces, so a ball touching its cavity at a vertex gets its own): the most
+  // negative of points just inside up to 64 of its triangles. These seed the meshers.
   std::vector<Vec3> inner_points(const Current_function& f) const
   {
     const auto& tris = oracle_.triangles();
     const auto& signs = oracle_.triangle_signs();
-    std::vector<std::vector<std::size_t>> by_component(oracle_.number_of_components());
-    for(std::size_t t = 0; t < tris.size(); ++t) by_component[oracle_.component(t)].push_back(t);
+    std::vector<std::vector<std::size_t>> by_part(oracle_.parts().size());
+    for(std::size_t t = 0; t < tris.size(); ++t) by_part[oracle_.part(t)].push_back(t);
     std::vector<Vec3> out;
-    for(const auto& faces : by_component) {
+    for(const auto& faces : by_part) {
       if(faces.empty()) continue;
       double best = 0;
       Vec3 best_point{{0, 0, 0}};

@@ -3,8 +3,8 @@
 //
 // Internal: connectivity of a cleaned triangle soup after welding exactly-coincident vertices:
 // edges (boundary, manifold, non-manifold), non-manifold vertices, boundary loops, connected
-// components, per-face orientation consistency inside edge-connected patches, per-component signed
-// volumes. Everything is O(n log n) and deterministic (sorting, no hashing).
+// components, per-face orientation consistency inside edge-connected patches, which patches are closed
+// shells, per-component signed volumes. Everything is O(n log n) and deterministic (sorting, no hashing).
 
 #ifndef CGAL_VARIATIONAL_IMPLICIT_3_INTERNAL_SOUP_TOPOLOGY_H
 #define CGAL_VARIATIONAL_IMPLICIT_3_INTERNAL_SOUP_TOPOLOGY_H
@@ -75,6 +75,7 @@ struct Soup_topology
   std::size_t number_of_components = 0;
   std::vector<std::size_t> patch;            ///< per triangle: edge-connected patch (through manifold edges)
   std::size_t number_of_patches = 0;
+  std::vector<char> patch_closed;            ///< per patch: a closed, orientable shell (every edge joins two of its faces)
   std::vector<signed char> consistent;       ///< per triangle: -1 if it disagrees with its patch's (area) majority
   std::size_t minority_faces = 0;            ///< triangles with consistent == -1
   std::vector<double> component_volume;      ///< as the faces give it, about the component's box centre
@@ -119,6 +120,7 @@ Soup_topology analyze_soup(std::size_t number_of_points, const Coords& coords,
   std::vector<char> on_boundary(number_of_points, 0);
   std::vector<char> on_nm_edge(number_of_points, 0);
   std::vector<std::size_t> adj_count(nt + 1, 0);
+  std::vector<char> open_edge(nt, 0);  // per triangle: an edge that is a boundary or joins more than two faces
   struct Link { std::size_t s, t; bool same; };
   std::vector<Link> links;
   links.reserve(3 * nt / 2 + 1);
@@ -129,6 +131,7 @@ Soup_topology analyze_soup(std::size_t number_of_points, const Coords& coords,
     const std::size_t m = j - i;
     if(m == 1) {
       ++T.boundary_edges;
+      open_edge[recs[i].t] = 1;
       boundary_uf.unite(recs[i].a, recs[i].b);
       on_boundary[recs[i].a] = on_boundary[recs[i].b] = 1;
     } else if(m == 2) {
@@ -140,9 +143,12 @@ Soup_topology analyze_soup(std::size_t number_of_points, const Coords& coords,
         links.push_back(Link{x.t, y.t, consistent});
         corners.unite(corner_at(x.t, x.a), corner_at(y.t, x.a));
         corners.unite(corner_at(x.t, x.b), corner_at(y.t, x.b));
+      } else {
+        open_edge[x.t] = 1;
       }
     } else {
       ++T.non_manifold_edges;
+      for(std::size_t k = i; k < j; ++k) open_edge[recs[k].t] = 1;
       on_nm_edge[recs[i].a] = on_nm_edge[recs[i].b] = 1;
     }
     i = j;
@@ -224,6 +230,12 @@ Soup_topology analyze_soup(std::size_t number_of_points, const Coords& coords,
       }
     }
   }
+  // a closed shell: no open edge, and orientable (every link agrees with the propagated orientation)
+  T.patch_closed.assign(T.number_of_patches, 1);
+  for(std::size_t t = 0; t < nt; ++t)
+    if(open_edge[t]) T.patch_closed[T.patch[t]] = 0;
+  for(const Link& l : links)
+    if((orient[l.s] == orient[l.t]) != l.same) T.patch_closed[T.patch[l.s]] = 0;
   T.consistent.resize(nt);
   for(std::size_t t = 0; t < nt; ++t) {
     const std::size_t p = T.patch[t];
