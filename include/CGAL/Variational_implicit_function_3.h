@@ -11,6 +11,7 @@
 #include <CGAL/Variational_implicit_3/Evaluation_options.h>
 #include <CGAL/Variational_implicit_3/exceptions.h>
 #include <CGAL/Variational_implicit_3/internal/Chebyshev_far_field.h>
+#include <CGAL/Variational_implicit_3/internal/morton_order.h>
 #include <CGAL/Variational_implicit_3/internal/cubic_sum_in_halves.h>
 #include <CGAL/Variational_implicit_3/internal/cubic_kernel_sum.h>
 #include <CGAL/Variational_implicit_3/Interpolation_report.h>
@@ -155,16 +156,34 @@ public:
     return std::copy(values.begin(), values.end(), out);
   }
 
-  /// Evaluates f at every point of `points`, in parallel when TBB is available.
+  /// Evaluates f at every point of `points`, in parallel when TBB is available. A batch knows the
+  /// work ahead: it uses the far field when the function already has one, or when the batch alone
+  /// earns its build back (at least twice `Evaluation_options::far_field_after()` points; the far
+  /// field is then built first and the points visited along a Morton curve, which keeps its cells in
+  /// the cache); otherwise it sums directly and its points count toward the switch of later calls.
   template <class PointRange>
   std::vector<FT> evaluate(const PointRange& points) const
   {
+    const Data& d = *data_;
     const std::size_t n = std::size(points);
+    std::vector<std::array<double, 3>> u;
+    u.reserve(n);
+    for(const auto& p : points) u.push_back(d.normalize(p));
     std::vector<FT> values(n);
+    const bool far = d.batch_uses_tree(n);
+    std::vector<std::size_t> order;
+    if(far) {
+      const auto& b = d.model.bounding_sphere;
+      const double r = b[3] / d.model.scale;
+      std::array<double, 3> lo;
+      for(int a = 0; a < 3; ++a) lo[a] = (b[a] - d.model.origin[a]) / d.model.scale - r;
+      order = Variational_implicit_3::internal::morton_order(n, [&](std::size_t i) { return u[i]; }, lo, 2 * r);
+    }
     Variational_implicit_3::internal::parallel_for_ranges(n, 64, [&](std::size_t b, std::size_t e) {
-      auto it = std::begin(points);
-      std::advance(it, b);
-      for(std::size_t i = b; i < e; ++i, ++it) values[i] = value(*it, false);
+      for(std::size_t k = b; k < e; ++k) {
+        const std::size_t i = far ? order[k] : k;
+        values[i] = FT(d.model.scale * d.normalized_value_by(u[i][0], u[i][1], u[i][2], far));
+      }
     });
     return values;
   }
@@ -249,6 +268,19 @@ private:
       return options.error_bound() > 0 && model.size() > 0 && model.size() >= options.far_field_min_centers() &&
              model.size() <= far_field_max_centers;
     }
+    // A batch of n points: the far field if built, or built now when the batch alone pays for it;
+    // else direct sums, the points counted toward the single calls' switch (use_tree()).
+    bool batch_uses_tree(std::size_t n) const
+    {
+      if(tree_built.load(std::memory_order_acquire)) return true;
+      if(!eligible()) return false;
+      if(options.force_far_field() || n / 2 >= options.far_field_after()) {
+        std::call_once(tree_once, [this] { Variational_implicit_3::internal::run_isolated([this] { build_tree(); }); });
+        return true;
+      }
+      evaluations.fetch_add(n, std::memory_order_relaxed);
+      return false;
+    }
     // Counts the calls until the far field pays for itself, then builds it (once, thread-safe: other
     // callers wait for it) and uses it from then on.
     bool use_tree() const
@@ -283,10 +315,12 @@ private:
     }
     double normalized_value(double ux, double uy, double uz, bool exact) const
     {
+      return normalized_value_by(ux, uy, uz, !exact && use_tree());
+    }
+    double normalized_value_by(double ux, double uy, double uz, bool tree) const
+    {
       const auto& c = model.polynomial;
-      const double s = (!exact && use_tree())
-          ? tree_->value(ux, uy, uz)
-          : Variational_implicit_3::internal::cubic_sum_in_halves(view(), ux, uy, uz);
+      const double s = tree ? tree_->value(ux, uy, uz) : Variational_implicit_3::internal::cubic_sum_in_halves(view(), ux, uy, uz);
       return s + c[0] + c[1] * ux + c[2] * uy + c[3] * uz;
     }
     // Gradients sum directly: the interpolant's gradient is worse than its value by about

@@ -23,20 +23,23 @@ int run(const std::vector<std::string>& args)
   const VI::internal::Thread_limit limit(int(a.integer("--threads", 0)));
   const auto f = VI::read_VIF<K>(a.positional()[0]);
   const auto points = varimp::read_xyz<K::Point_3>(a.positional()[1]);
-  // Without --exact, a large model asked many points switches to its far field (within the
-  // functor's error bound, 1e-7 of the diagonal); --exact sums directly over every centre.
+  // Without --exact the values are one batch evaluation: a large model asked enough points to earn
+  // its far field back uses it (within the functor's error bound, 1e-7 of the diagonal), a smaller
+  // batch sums directly; --exact always sums directly over every centre. Gradients sum directly.
   const bool gradient = a.has("--gradient"), exact = a.has("--exact");
+  std::vector<double> values;
+  if(!exact) values = f.evaluate(points);
   std::vector<std::string> lines(points.size());
   VI::internal::parallel_for_ranges(points.size(), 64, [&](std::size_t b, std::size_t e) {
     for(std::size_t i = b; i < e; ++i) {
-      if(gradient) {
-        // The value column is operator()'s, identical with and without --gradient.
-        const K::Vector_3 g = exact ? f.exact_value_and_gradient(points[i]).second : f.gradient(points[i]);
-        lines[i] = varimp::exact(exact ? f.exact_value(points[i]) : f(points[i])) + ' ' + varimp::exact(g.x()) + ' ' + varimp::exact(g.y()) + ' ' +
-                   varimp::exact(g.z());
-      } else {
-        lines[i] = varimp::exact(exact ? f.exact_value(points[i]) : f(points[i]));
+      if(!gradient) {
+        lines[i] = varimp::exact(exact ? f.exact_value(points[i]) : values[i]);
+        continue;
       }
+      const auto vg = f.exact_value_and_gradient(points[i]);
+      const K::Vector_3& g = vg.second;
+      lines[i] = varimp::exact(exact ? vg.first : values[i]) + ' ' + varimp::exact(g.x()) + ' ' + varimp::exact(g.y()) + ' ' +
+                 varimp::exact(g.z());
     }
   });
   for(const std::string& l : lines) std::fputs((l + '\n').c_str(), stdout);

@@ -379,19 +379,51 @@ TEST(FarFieldFunctor, ConcurrentFirstCallsBuildOneFarFieldAndAgree)
     for(int t = 0; t < 4; ++t) EXPECT_EQ(out[t][i], f(pts[i]));
 }
 
-TEST(FarFieldFunctor, BatchEvaluationThatCrossesTheSwitchBuildsOnceAndAgrees)
+TEST(FarFieldFunctor, SinglePointCallsInAParallelLoopThatCrossTheSwitchBuildOnceAndAgree)
 {
-  // The build starts inside a parallel loop over points, with other points waiting for it.
+  // The build starts inside a parallel loop over points (a caller's own), with other points waiting for it.
   const Function f = fitted_sphere(VI::Evaluation_options().far_field_min_centers(0).far_field_after(300));
   std::vector<K::Point_3> pts;
   std::mt19937 rng(12);
   std::uniform_real_distribution<double> u(-1.5, 1.5);
   for(int i = 0; i < 5000; ++i) pts.emplace_back(3 + u(rng), -1 + u(rng), 2 + u(rng));
-  const std::vector<double> batch = f.evaluate(pts);
+  std::vector<double> values(pts.size());
+  VI::internal::parallel_for_ranges(pts.size(), 16, [&](std::size_t b, std::size_t e) {
+    for(std::size_t i = b; i < e; ++i) values[i] = f(pts[i]);
+  });
   EXPECT_TRUE(f.uses_far_field());
   const double tol = 1e-7 * f.model().scale * 1.0001 + 1e-12 * f.model().scale;
   for(std::size_t i = 0; i < pts.size(); ++i) {
-    EXPECT_NEAR(batch[i], f.exact_value(pts[i]), tol);
+    EXPECT_NEAR(values[i], f.exact_value(pts[i]), tol);
     EXPECT_EQ(f.evaluate(std::vector<K::Point_3>{pts[i]})[0], f(pts[i]));  // after the switch: one path
+  }
+}
+
+// A batch knows its size: one too small to earn the far field back sums directly (and counts toward
+// the single calls' switch); one of twice far_field_after() points or more builds it first.
+TEST(FarFieldFunctor, BatchDecidesFromItsSize)
+{
+  const std::size_t after = 1000;
+  const auto o = VI::Evaluation_options().far_field_min_centers(0).far_field_after(after);
+  std::vector<K::Point_3> pts;
+  std::mt19937 rng(21);
+  std::uniform_real_distribution<double> u(-1.5, 1.5);
+  for(std::size_t i = 0; i < 2 * after; ++i) pts.emplace_back(3 + u(rng), -1 + u(rng), 2 + u(rng));
+  const std::vector<K::Point_3> small(pts.begin(), pts.begin() + std::ptrdiff_t(2 * after - 1));
+
+  const Function f = fitted_sphere(o);
+  const std::vector<double> direct = f.evaluate(small);
+  EXPECT_FALSE(f.uses_far_field());  // 1,999 points: direct, even past the 1,000th evaluation
+  for(std::size_t i = 0; i < small.size(); ++i) EXPECT_EQ(direct[i], f.exact_value(small[i]));
+  (void)f(pts.back());               // its points counted: the next single call switches
+  EXPECT_TRUE(f.uses_far_field());
+
+  const Function g = fitted_sphere(o);
+  const std::vector<double> far = g.evaluate(pts);
+  EXPECT_TRUE(g.uses_far_field());
+  const double tol = 1e-7 * g.model().scale * 1.0001 + 1e-12 * g.model().scale;
+  for(std::size_t i = 0; i < pts.size(); ++i) {
+    EXPECT_NEAR(far[i], g.exact_value(pts[i]), tol);
+    EXPECT_EQ(far[i], g(pts[i]));  // the batch's Morton order changes no value
   }
 }

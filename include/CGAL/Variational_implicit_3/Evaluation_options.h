@@ -23,7 +23,11 @@ namespace Variational_implicit_3 {
 /// at 50,000 on two cores; 2-3 KB a centre), and a call then costs 0.6-1.6 us whatever the number
 /// of centres. So a function of at least `far_field_min_centers()` centres counts its calls and builds
 /// the far field at the `far_field_after()`-th, about the build's own cost: a short use never pays
-/// for it, a long one (meshing: millions of calls) pays at most once more. `force_far_field()`
+/// for it, a long one (meshing: millions of calls) pays at most once more. A batch evaluation
+/// (`Variational_implicit_function_3::evaluate()`) knows its size instead: it builds the far field
+/// first when it has at least twice `far_field_after()` points (it then earns the build back: calls
+/// are 2-17 times cheaper, more along the Morton curve the batch follows) and otherwise sums directly,
+/// so the far field never makes a batch slower than direct sums by more than noise. `force_far_field()`
 /// builds it at the first call. Gradients always sum directly. Functions of more than 500,000
 /// centres always sum directly (their far field would take 1 GB or more).
 class Evaluation_options

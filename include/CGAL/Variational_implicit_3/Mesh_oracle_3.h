@@ -13,6 +13,7 @@
 #include <CGAL/Variational_implicit_3/read_triangle_soup.h>
 #include <CGAL/Variational_implicit_3/internal/Closest_point_tree.h>
 #include <CGAL/Variational_implicit_3/internal/Fast_winding_number.h>
+#include <CGAL/Variational_implicit_3/internal/morton_order.h>
 #include <CGAL/Variational_implicit_3/internal/Part_nesting.h>
 #include <CGAL/Variational_implicit_3/internal/Soup_topology.h>
 
@@ -412,38 +413,17 @@ private:
   void sorted_batch(const std::vector<Point_3>& ps, const F& f) const
   {
     const std::size_t n = ps.size();
-    std::vector<std::pair<std::uint64_t, std::size_t>> key(n);
     const CGAL::Bbox_3& b = d_->bbox;
-    const double lo[3] = {b.xmin(), b.ymin(), b.zmin()};
-    const double ext = (std::max)({b.xmax() - b.xmin(), b.ymax() - b.ymin(), b.zmax() - b.zmin()});
-    const double scale = ext > 0 ? double((1u << 21) - 1) / (3.0 * ext) : 0.0; // box enlarged to [-ext, 2 ext]
-    auto spread = [](std::uint64_t x) {
-      x &= 0x1fffff;
-      x = (x | x << 32) & 0x1f00000000ffffULL;
-      x = (x | x << 16) & 0x1f0000ff0000ffULL;
-      x = (x | x << 8) & 0x100f00f00f00f00fULL;
-      x = (x | x << 4) & 0x10c30c30c30c30c3ULL;
-      x = (x | x << 2) & 0x1249249249249249ULL;
-      return x;
-    };
-    internal::parallel_for_index(n, [&](std::size_t i) {
-      const double c[3] = {CGAL::to_double(ps[i].x()), CGAL::to_double(ps[i].y()), CGAL::to_double(ps[i].z())};
-      std::uint64_t code = 0;
-      for(int dd = 0; dd < 3; ++dd) {
-        double u = (c[dd] - lo[dd] + ext) * scale;
-        u = u > 0 ? (u < double((1u << 21) - 1) ? u : double((1u << 21) - 1)) : 0.0; // clamps NaN to 0 too
-        code |= spread(static_cast<std::uint64_t>(u)) << dd;
-      }
-      key[i] = {code, i};
-    });
-    std::sort(key.begin(), key.end());
+    const std::vector<std::size_t> order = internal::morton_order(
+        n, [&](std::size_t i) { return internal::xyz(ps[i]); }, {{b.xmin(), b.ymin(), b.zmin()}},
+        (std::max)({b.xmax() - b.xmin(), b.ymax() - b.ymin(), b.zmax() - b.zmin()}));
     const std::size_t chunk = 512, chunks = (n + chunk - 1) / chunk;
     internal::parallel_for_index(chunks, [&](std::size_t k) {
       std::size_t hint = std::size_t(-1);
       for(std::size_t j = k * chunk, e = (std::min)(n, j + chunk); j < e; ++j) {
-        const Point_3& p = ps[key[j].second];
+        const Point_3& p = ps[order[j]];
         const double q[3] = {CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
-        f(key[j].second, q, hint);
+        f(order[j], q, hint);
       }
     }, 1);
   }
