@@ -107,11 +107,25 @@ int run(const std::vector<std::string>& args)
   VI::internal::check_fitting_options(o);  // refuse bad options before reading a large mesh
 
   const bool quiet = a.has("--quiet"), bar = !quiet && ::isatty(2);
+  // The bar: the last iteration's figures, then what the fit is doing now (a mesh check takes seconds).
+  std::string figures = "  starting", doing = "solve";
+  auto draw = [&] {
+    std::fprintf(stderr, "\r%s  [%s]%-18s", figures.c_str(), doing.c_str(), "");
+    std::fflush(stderr);
+  };
+  if(bar)
+    o.phase_callback([&](const char* phase) {
+      doing = phase;
+      draw();
+    });
   o.callback([&](const VI::Fitting_iteration& it) {
     if(bar) {
-      std::fprintf(stderr, "\r  iteration %3zu  centres %6zu  max error %.2e (target %.1e)  sign errors %zu  %.1f s   ",
-                   it.iteration, it.centers, it.max_error, o.tolerance(), it.sign_errors, it.seconds);
-      std::fflush(stderr);
+      char line[160];
+      std::snprintf(line, sizeof line, "  iteration %3zu  centres %6zu  max error %.2e (target %.1e)  sign errors %zu  %.1f s",
+                    it.iteration, it.centers, it.max_error, o.tolerance(), it.sign_errors, it.seconds);
+      figures = line;
+      doing = "select";
+      draw();
     }
     return true;
   });

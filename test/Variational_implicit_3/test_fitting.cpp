@@ -11,6 +11,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
@@ -285,6 +286,25 @@ TEST(Fitting, MeshCheckConfirmsConvergenceOnTheMesh)
   EXPECT_TRUE(off.converged);
   EXPECT_EQ(off.mesh_checks, 0u);
   EXPECT_TRUE(off.surface_points.empty());
+}
+
+// Progress stays alive between iterations: every phase is announced as it starts, the seconds-long
+// mesh checks included.
+TEST(Fitting, PhasesAreAnnouncedAsTheyStart)
+{
+  const Soup t = torus(1.0, 0.35, 48, 24);
+  std::vector<std::string> phases;
+  VI::Fitting_report r;
+  fit(t, VI::Fitting_options().tolerance(3e-3).phase_callback([&](const char* p) { phases.emplace_back(p); }), r);
+  ASSERT_TRUE(r.converged) << r.stop_reason;
+  ASSERT_FALSE(phases.empty());
+  EXPECT_EQ(phases.front(), "solve");
+  auto count = [&](const char* p) { return std::size_t(std::count(phases.begin(), phases.end(), std::string(p))); };
+  EXPECT_EQ(count("solve"), r.iterations.size());
+  EXPECT_EQ(count("measure"), r.iterations.size());
+  EXPECT_EQ(count("mesh check"), r.mesh_checks);
+  EXPECT_GE(r.mesh_checks, 1u);
+  EXPECT_EQ(count("solve") + count("measure") + count("mesh check"), phases.size());
 }
 
 TEST(Fitting, CapsStopHonestly)

@@ -582,6 +582,31 @@ TEST(Nesting, CrossingShellsHaveNoNesting)
   }
 }
 
+// Many shells in one container are tested against it together: 27 bubbles in a ball, each a cavity,
+// and one of them pushed through the ball's skin, which crosses it and so is no cavity.
+TEST(Nesting, ManyBubblesInOneSolid)
+{
+  Soup s = icosphere(4);
+  for(int i = 0; i < 27; ++i) {
+    const Point c(0.3 * (i % 3 - 1), 0.3 * (i / 3 % 3 - 1), 0.3 * (i / 9 - 1));
+    Soup bubble = icosphere(1, 0.08, i == 26 ? Point(0.55, 0.55, 0.55) : c);  // the last one straddles the skin
+    invert(bubble);
+    append(s, bubble);
+  }
+  const Oracle o(s.points, s.tris);
+  ASSERT_EQ(o.parts().size(), 28u);
+  for(std::size_t p = 1; p < 27; ++p) {
+    EXPECT_EQ(o.parts()[p].depth, 1u) << p;
+    EXPECT_FALSE(o.parts()[p].turned) << p;
+  }
+  EXPECT_EQ(o.parts()[27].depth, 0u);
+  EXPECT_EQ(o.parts()[27].crossings, 1u);
+  EXPECT_TRUE(o.parts()[27].turned);
+  EXPECT_FALSE(o.is_inside(Point(0, 0, 0)));       // a bubble's centre
+  EXPECT_TRUE(o.is_inside(Point(0.15, 0.15, 0)));  // between bubbles
+  EXPECT_EQ(o.facts().cavities, 26u);
+}
+
 // The shell's exact triangle test, on its own: a sphere pushed through another's wall intersects it;
 // one inside it, or touching it at a shared vertex, does not.
 TEST(Nesting, PartsIntersectOnlyWhereTrianglesCross)
@@ -592,7 +617,7 @@ TEST(Nesting, PartsIntersectOnlyWhereTrianglesCross)
     VI::internal::Soup_topology T = VI::internal::analyze_soup(xyz.size(), [&](std::size_t i) { return xyz[i]; }, s.tris);
     const VI::internal::Soup_parts parts = VI::internal::split_into_parts(xyz, s.tris, T);
     EXPECT_EQ(parts.info.size(), 2u);
-    return VI::internal::parts_intersect<K>(s.points, s.tris, T.welded, parts, 0, 1);
+    return VI::internal::parts_intersect<K>(s.points, s.tris, T.welded, parts, {1}, 0)[0] != 0;
   };
   Soup a = icosphere(2), inside = icosphere(2, 0.5), through = icosphere(2, 0.5, Point(0.8, 0, 0));
   Soup s1 = a, s2 = a;

@@ -124,6 +124,14 @@ public:
   /// becomes the result instead.
   Fitting_options& mesh_check(bool b) { mesh_check_ = b; return *this; }
 
+  /// Told the name of each phase of the fit as it starts: "solve", "measure", "mesh check" (a
+  /// meshing of the zero set, seconds long) and "final mesh check" (of a fit that stopped short), so
+  /// that a progress display stays alive between iterations. It must not throw.
+  typedef std::function<void(const char* phase)> Phase_callback;
+  /// Sets the phase callback (default none).
+  Fitting_options& phase_callback(Phase_callback c) { phase_callback_ = std::move(c); return *this; }
+  const Phase_callback& phase_callback() const { return phase_callback_; } ///< see the setter
+
   /// Receives each iteration's figures and its function as a complete model (bounding sphere, inner
   /// points, tolerance = that iteration's maximum error), e.g. to draw the fit's progress.
   typedef std::function<void(const Fitting_iteration&, const Cubic_rbf_model&)> Model_callback;
@@ -156,6 +164,7 @@ private:
   bool mesh_check_ = true;
   Mesh_oracle_options oracle_options_;
   Callback callback_;
+  Phase_callback phase_callback_;
   Model_callback model_callback_;
 };
 

@@ -136,6 +136,7 @@ public:
     double best_score = std::numeric_limits<double>::infinity();
     for(std::size_t it = 1;; ++it) {
       const auto t_solve = Clock::now();
+      phase("solve");
       solver_.add_constraints(pending_points_, pending_values_);
       pending_points_.clear();
       pending_values_.clear();
@@ -152,6 +153,7 @@ public:
       const Current_function f{Cubic_centers_view{solver_.x().data(), solver_.y().data(), solver_.z().data(),
                                                   solver_.weights().data(), solver_.size()},
                                solver_.polynomial()};
+      phase("measure");
       Measurement m = measure(f);
       // The maximum over one fresh sample fluctuates: a lucky one can pass a function that is not
       // within the tolerance. Convergence must survive a second, independent measurement.
@@ -248,6 +250,11 @@ private:
   bool passes(const Measurement& m) const
   {
     return m.max_error <= tol_ && m.sign_errors.empty() && m.barely_signed == 0 && !m.unchecked;
+  }
+
+  void phase(const char* name) const
+  {
+    if(options_.phase_callback()) options_.phase_callback()(name);
   }
 
   static double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
@@ -489,6 +496,7 @@ private:
   // with their exact signed distance); the mesh is kept for the report if the function converges.
   void check_by_meshing(const Current_function& f, Measurement& m)
   {
+    phase("mesh check");
     Cubic_rbf_model snapshot = model_of(f);
     const double reached = report_.max_error;
     report_.max_error = m.max_error;  // the mesher's facet distance follows the measured error
@@ -510,6 +518,7 @@ private:
     if(report_.converged || !mesher_ || !options_.mesh_check() || best.size() == 0 ||
        report_.stop_reason == "time_budget" || report_.stop_reason == "callback")
       return;
+    phase("final mesh check");
     Cubic_rbf_model snapshot = best;
     finish(snapshot);
     Measurement m;

@@ -98,38 +98,46 @@ inline Soup_parts split_into_parts(const std::vector<std::array<double, 3>>& xyz
   return S;
 }
 
-/// Whether parts `a` and `b` intersect: some triangle of one meets some triangle of the other in more
-/// than a shared vertex or edge of the (welded) soup.
+/// Which of the parts `shells` intersect part `container`: some triangle of the shell meets some
+/// triangle of the container in more than a shared vertex or edge of the (welded) soup. One box
+/// intersection for all of them, so that many shells in one large container cost about one pass.
 template <class Gt>
-bool parts_intersect(const std::vector<typename Gt::Point_3>& P, const std::vector<std::array<std::size_t, 3>>& tris,
-                     const std::vector<std::size_t>& welded, const Soup_parts& S, std::size_t a, std::size_t b)
+std::vector<char> parts_intersect(const std::vector<typename Gt::Point_3>& P, const std::vector<std::array<std::size_t, 3>>& tris,
+                                  const std::vector<std::size_t>& welded, const Soup_parts& S,
+                                  const std::vector<std::size_t>& shells, std::size_t container)
 {
   typedef CGAL::Box_intersection_d::Box_with_info_d<double, 3, std::size_t> Box;
-  auto boxes = [&](std::size_t p, const CGAL::Bbox_3& clip) {
-    std::vector<Box> out;
-    for(std::size_t t : S.faces[p]) {
-      const CGAL::Bbox_3 bb = P[tris[t][0]].bbox() + P[tris[t][1]].bbox() + P[tris[t][2]].bbox();
-      if(CGAL::do_overlap(bb, clip)) out.emplace_back(bb, t);
-    }
-    return out;
-  };
-  std::vector<Box> A = boxes(a, S.box[b]), B = boxes(b, S.box[a]);
-  if(A.empty() || B.empty()) return false;
-  struct Found {};
-  typename Gt::Do_intersect_3 do_intersect = Gt().do_intersect_3_object();
-  try {
-    CGAL::box_intersection_d(A.begin(), A.end(), B.begin(), B.end(), [&](const Box& x, const Box& y) {
-      const auto &s = tris[x.info()], &t = tris[y.info()];
-      for(std::size_t i = 0; i < 3; ++i)
-        for(std::size_t j = 0; j < 3; ++j)
-          if(welded[s[i]] == welded[t[j]]) return;  // touching at a shared vertex (or edge)
-      if(do_intersect(typename Gt::Triangle_3(P[s[0]], P[s[1]], P[s[2]]), typename Gt::Triangle_3(P[t[0]], P[t[1]], P[t[2]])))
-        throw Found();
-    });
-  } catch(const Found&) {
-    return true;
+  std::vector<char> hit(shells.size(), 0);
+  std::vector<std::size_t> slot(S.info.size(), std::size_t(-1));  // part -> its index in `shells`
+  CGAL::Bbox_3 around;
+  for(std::size_t k = 0; k < shells.size(); ++k) {
+    slot[shells[k]] = k;
+    around += S.box[shells[k]];
   }
-  return false;
+  auto box_of = [&](std::size_t t) { return P[tris[t][0]].bbox() + P[tris[t][1]].bbox() + P[tris[t][2]].bbox(); };
+  std::vector<Box> A, B;
+  for(std::size_t s : shells)
+    for(std::size_t t : S.faces[s]) {
+      const CGAL::Bbox_3 bb = box_of(t);
+      if(CGAL::do_overlap(bb, S.box[container])) A.emplace_back(bb, t);
+    }
+  for(std::size_t t : S.faces[container]) {
+    const CGAL::Bbox_3 bb = box_of(t);
+    if(CGAL::do_overlap(bb, around)) B.emplace_back(bb, t);
+  }
+  if(A.empty() || B.empty()) return hit;
+  typename Gt::Do_intersect_3 do_intersect = Gt().do_intersect_3_object();
+  CGAL::box_intersection_d(A.begin(), A.end(), B.begin(), B.end(), [&](const Box& x, const Box& y) {
+    char& h = hit[slot[S.part[x.info()]]];
+    if(h) return;
+    const auto &s = tris[x.info()], &t = tris[y.info()];
+    for(std::size_t i = 0; i < 3; ++i)
+      for(std::size_t j = 0; j < 3; ++j)
+        if(welded[s[i]] == welded[t[j]]) return;  // touching at a shared vertex (or edge)
+    if(do_intersect(typename Gt::Triangle_3(P[s[0]], P[s[1]], P[s[2]]), typename Gt::Triangle_3(P[t[0]], P[t[1]], P[t[2]])))
+      h = 1;
+  });
+  return hit;
 }
 
 /// Fills each closed shell's `depth` and `crossings` (see `Part_orientation`).
@@ -205,6 +213,7 @@ void measure_nesting(const std::vector<typename Gt::Point_3>& P, const std::vect
         o += T.consistent[t] * triangle_solid_angle(xyz[tris[t][0]].data(), xyz[tris[t][1]].data(), xyz[tris[t][2]].data(), q.data());
       return o * Fast_winding_number::inv_4pi;
     };
+    std::vector<std::size_t> inside;  // shells whose every sample is inside: nested unless they intersect
     for(; i < j; ++i) {
       const std::size_t s = candidates[i].second;
       const std::vector<std::size_t>& q = samples[s];
@@ -212,9 +221,11 @@ void measure_nesting(const std::vector<typename Gt::Point_3>& P, const std::vect
       std::size_t in = 0;
       for(std::size_t v : q) in += std::abs(winding(xyz[v])) >= 0.5 ? 1 : 0;
       if(in == 0) continue;
-      if(in < q.size() || parts_intersect<Gt>(P, tris, T.welded, S, s, c)) ++S.info[s].crossings;
-      else ++S.info[s].depth;
+      if(in < q.size()) ++S.info[s].crossings;
+      else inside.push_back(s);
     }
+    const std::vector<char> crossing = parts_intersect<Gt>(P, tris, T.welded, S, inside, c);
+    for(std::size_t k = 0; k < inside.size(); ++k) ++(crossing[k] ? S.info[inside[k]].crossings : S.info[inside[k]].depth);
   }
 }
 
