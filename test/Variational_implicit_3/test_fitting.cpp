@@ -402,6 +402,34 @@ TEST(FittingRealMesh, SpotConvergesAndKeepsItsTopology)
 
 // A fit that needs more centres than the dense solver's limit (16,000): spot at 4e-4 of the diagonal
 // took about 20,000 (measured), the last iterations solved iteratively.
+// What the mesh check finds and samples miss: at the default tolerance cheburashka's fit without the
+// check claims convergence and meshes with extra handles (measured on the session's Zen 3 machine:
+// Euler -16, 0.205% from the input; on the Zen 5 of earlier sessions Euler -2, 0.153%). With the
+// check the mesh it returns has the input's genus and is within the tolerance both ways. A new check
+// must keep this test passing.
+TEST(FittingRealMesh, CheburashkaMeshCheckKeepsTheGenus)
+{
+  const std::string path = std::string(VARIMP_TEST_MESHES_DIR) + "/cheburashka.obj";
+  if(!std::ifstream(path)) GTEST_SKIP() << "shared test meshes not found at " << VARIMP_TEST_MESHES_DIR;
+  if(std::getenv("VARIMP_TEST_QUICK")) GTEST_SKIP() << "an 80-second fit; run without VARIMP_TEST_QUICK";
+  const Soup s = VI::read_triangle_soup<Kernel>(path);
+  VI::Fitting_report r;
+  fit(s, VI::Fitting_options(), r);
+  ASSERT_TRUE(r.converged) << r.stop_reason << " " << r.max_error;
+  ASSERT_FALSE(r.surface_points.empty());
+  Mesh m;  // the checked mesh, as `varimp fit --mesh` writes it
+  std::vector<Mesh::Vertex_index> v;
+  for(const auto& p : r.surface_points) v.push_back(m.add_vertex(Kernel::Point_3(p[0], p[1], p[2])));
+  for(const auto& t : r.surface_triangles) m.add_face(v[t[0]], v[t[1]], v[t[2]]);
+  EXPECT_TRUE(CGAL::is_closed(m));
+  EXPECT_EQ(components(m), 1u);
+  EXPECT_EQ(euler(m), 2) << "cheburashka has genus 0";
+  const Oracle truth(s);
+  double worst = 0;
+  for(auto x : m.vertices()) worst = std::max(worst, CGAL::to_double(truth.distance(m.point(x))) / r.diagonal);
+  EXPECT_LE(worst, 1e-3 * 1.0001);  // mesh -> input; input -> zero set is in r.max_error (converged)
+}
+
 TEST(FittingRealMesh, SpotBeyondTheDenseLimitConverges)
 {
   const std::string path = std::string(VARIMP_TEST_MESHES_DIR) + "/spot.obj";
