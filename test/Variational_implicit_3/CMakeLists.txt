@@ -19,7 +19,7 @@ endfunction()
 # area: the interpolant (functor, dense solver, .vif I/O)
 varimp_test_suite(test_interpolant unit
   test_interpolant.cpp test_dense_solver.cpp test_iterative_solver.cpp test_vif_io.cpp test_far_field.cpp
-  test_two_core_sum.cpp)
+  test_two_core_sum.cpp test_zero_set_grid_mesh.cpp)
 
 # area: the mesh oracle (reading, distances, winding numbers)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test_oracle.cpp)
