@@ -24,7 +24,28 @@ namespace {
 namespace VI = CGAL::Variational_implicit_3;
 typedef varimp::Kernel K;
 
-void write_report(const std::string& path, const VI::Fitting_report& r, double mesh_seconds, double total_seconds)
+// What `--mesh` wrote: its size, how far its farthest vertex lies from the input (a fraction of the
+// diagonal; caps over the input's holes included), and whether it is the mesh check's own mesh.
+struct Written_mesh
+{
+  std::size_t vertices = 0, faces = 0;
+  double max_distance = 0, seconds = 0;
+  bool checked = false;
+};
+
+template <class Oracle>
+double largest_distance_to(const Oracle& oracle, const varimp::Mesh& mesh)
+{
+  std::vector<K::Point_3> q;
+  q.reserve(mesh.number_of_vertices());
+  for(varimp::Mesh::Vertex_index v : mesh.vertices()) q.push_back(mesh.point(v));
+  const auto closest = oracle.closest_points(q);
+  double d2 = 0;
+  for(std::size_t i = 0; i < q.size(); ++i) d2 = (std::max)(d2, CGAL::to_double(CGAL::squared_distance(q[i], closest[i].first)));
+  return std::sqrt(d2);
+}
+
+void write_report(const std::string& path, const VI::Fitting_report& r, const Written_mesh* mesh, double total_seconds)
 {
   using varimp::json_number;
   using varimp::json_string;
@@ -61,7 +82,12 @@ void write_report(const std::string& path, const VI::Fitting_report& r, double m
        << ",\n  \"mean_error\": " << json_number(r.mean_error) << ",\n  \"sign_errors\": " << r.sign_errors
        << ",\n  \"converged\": " << (r.converged ? "true" : "false")
        << ",\n  \"stop_reason\": " << json_string(r.stop_reason)
-       << ",\n  \"mesh_checks\": " << r.mesh_checks
+       << ",\n  \"mesh_checks\": " << r.mesh_checks;
+    if(mesh)
+      os << ",\n  \"mesh\": {\"vertices\": " << mesh->vertices << ", \"faces\": " << mesh->faces
+         << ", \"max_distance\": " << json_number(mesh->max_distance)
+         << ", \"checked_mesh\": " << (mesh->checked ? "true" : "false") << "}";
+    os
        << ",\n  \"dropped_offsets\": " << r.dropped_offsets << ",\n  \"inner_triangles\": " << r.inner_triangles
        << ",\n  \"worst\": [";
     for(std::size_t i = 0; i < r.worst.size(); ++i)
@@ -70,7 +96,7 @@ void write_report(const std::string& path, const VI::Fitting_report& r, double m
     os << "]"
        << ",\n  \"seconds\": {\"oracle\": " << json_number(r.seconds_oracle) << ", \"solve\": " << json_number(r.seconds_solve)
        << ", \"evaluate\": " << json_number(r.seconds_evaluate) << ", \"mesh_check\": " << json_number(r.seconds_mesh_check)
-       << ", \"mesh\": " << json_number(mesh_seconds)
+       << ", \"mesh\": " << json_number(mesh ? mesh->seconds : 0.0)
        << ", \"total\": " << json_number(total_seconds) << "}\n}\n";
     if(!os) throw VI::IO_error("cannot write report '" + path + "'");
   });
@@ -151,12 +177,13 @@ int run(const std::vector<std::string>& args)
     for(const std::string& w : report.warnings) std::cerr << "warning: " << w << "\n";
   varimp::write_atomically(a.text("-o"), [&](const std::string& tmp) { VI::write_VIF(tmp, f); });
 
-  double mesh_seconds = 0;
+  Written_mesh written;
   if(a.has("--mesh")) {
     const auto t_mesh = std::chrono::steady_clock::now();
     varimp::Mesh mesh;
     const bool default_criteria = !a.has("--facet-distance") && !a.has("--facet-size") && !a.has("--angle");
-    if(default_criteria && !report.surface_points.empty()) {  // the mesh check's mesh: no second meshing
+    written.checked = default_criteria && !report.surface_points.empty();
+    if(written.checked) {  // the mesh check's mesh: no second meshing
       std::vector<varimp::Mesh::Vertex_index> v;
       for(const auto& p : report.surface_points) v.push_back(mesh.add_vertex(K::Point_3(p[0], p[1], p[2])));
       for(const auto& t : report.surface_triangles) mesh.add_face(v[t[0]], v[t[1]], v[t[2]]);
@@ -164,7 +191,10 @@ int run(const std::vector<std::string>& args)
       VI::mesh_implicit_surface(f, mesh, varimp::meshing_options(a, report.diagonal));
     }
     varimp::write_mesh(a.text("--mesh"), mesh);
-    mesh_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_mesh).count();
+    written.vertices = mesh.number_of_vertices();
+    written.faces = mesh.number_of_faces();
+    written.max_distance = largest_distance_to(oracle, mesh) / report.diagonal;
+    written.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_mesh).count();
   }
   if(a.has("--montage")) {  // up to 6 iterations, evenly spread, first and last included (Yngve & Turk's Fig. 1)
     std::vector<varimp::V3> input_points;
@@ -186,11 +216,14 @@ int run(const std::vector<std::string>& args)
     varimp::write_png(montage, varimp::montage(tiles, shown > 4 ? 3 : int(shown)));
   }
   const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  if(a.has("--report")) write_report(a.text("--report"), report, mesh_seconds, total);
+  if(a.has("--report")) write_report(a.text("--report"), report, a.has("--mesh") ? &written : nullptr, total);
   if(!quiet)
     std::cerr << (report.converged ? "converged" : "not converged (" + report.stop_reason + ")") << ": " << report.centers
               << " centres, max error " << report.max_error << " of the diagonal (target " << o.tolerance() << "), "
               << report.sign_errors << " sign errors, " << total << " s\n";
+  if(!quiet && a.has("--mesh"))
+    std::cerr << "mesh: " << written.vertices << " vertices, " << written.faces << " faces, every vertex within "
+              << written.max_distance << " of the diagonal of the input\n";
   if(!quiet && !report.converged && !report.worst.empty())
     std::cerr << "largest error " << report.worst.front().error << " near (" << report.worst.front().point[0] << ", "
               << report.worst.front().point[1] << ", " << report.worst.front().point[2]
@@ -206,7 +239,9 @@ const varimp::Register_command reg("fit",
    "      fit a variational implicit surface to a mesh (exit 3 with --require-convergence if not converged);\n"
    "      defaults: tolerance 1e-3, max-centers 50000, max-iterations 60, offset 0.01; up to dense-limit\n"
    "      (16000) centres the solve is dense, beyond it iterative (O(centres) memory); convergence is\n"
-   "      confirmed on the meshed zero set, every vertex measured (--no-mesh-check: on samples only)\n" +
+   "      confirmed on the meshed zero set, every vertex measured (--no-mesh-check: on samples only);\n"
+   "      --mesh writes that mesh (or meshes again with the given criteria) and reports how far its\n"
+   "      farthest vertex lies from the input, caps over holes included (report: \"mesh\".\"max_distance\")\n" +
    std::string(varimp::orientation_help()),
    run});
 

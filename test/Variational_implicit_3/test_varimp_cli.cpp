@@ -93,6 +93,15 @@ TEST_F(Cli, FitWritesModelReportAndClosedMesh)
     EXPECT_NE(json.find(key), std::string::npos) << key << "\n" << json;
   const std::string off_text = slurp(surface);
   EXPECT_EQ(off_text.rfind("OFF", 0), 0u);
+  // The written mesh's vertices were measured against the input: the checked mesh of a converged
+  // fit lies within the tolerance (and not at 0: it is a mesh of f, not of the input).
+  const std::size_t at = json.find("\"max_distance\": ");
+  ASSERT_NE(at, std::string::npos) << json;
+  const double distance = std::stod(json.substr(at + 16));
+  EXPECT_GT(distance, 0);
+  EXPECT_LE(distance, 3e-3);
+  EXPECT_NE(json.find("\"checked_mesh\": true"), std::string::npos) << json;
+  EXPECT_NE(r.err.find("every vertex within"), std::string::npos) << r.err;
   // The model evaluates: inside the tube negative, in the hole positive.
   const Result e = run("eval " + model + " " + file("q.xyz", "1 0 0\n0 0 0\n"));
   ASSERT_EQ(e.status, 0) << e.err;
