@@ -4,11 +4,15 @@
 and print one Markdown table: centres, stop reason, time split, two-sided Hausdorff distance (as
 percentages of the input's diagonal), Euler characteristic and components of input and output.
 With --poisson and/or --openvdb the peers run on the same mesh in the same run, are judged by the
-same `varimp compare`, and get a second table (time, Hausdorff, Euler, model size).
+same `varimp compare`, and get a second table (time, Hausdorff, Euler, model size). With --baseline
+another varimp (say, a build of main) fits each mesh with the same flags just before this one, and a
+third table sets the two side by side: fit time without the mesh, centres, rounds, mesh checks,
+Hausdorff both ways, Euler, and the ratio of fit times (this / baseline).
 
     fit_meshes.py --varimp build/src/varimp/varimp --meshes DIR [--names spot.obj horse.ply ...]
                   [--tolerance 1e-3] [--out fit-results] [--threads 2] [--extra "--max-centers 8000"]
                   [--poisson build/benchmark/poisson_peer] [--openvdb [--resolution 512]]
+                  [--baseline OTHER_VARIMP]
 """
 import argparse
 import json
@@ -48,6 +52,32 @@ def away(cmp):
             f"{100 * cmp['hausdorff_other_to_ref_away_from_holes']:.3f}")
 
 
+def fit_and_judge(a, varimp, path, stem):
+    """`varimp fit --mesh` and `varimp compare` of one mesh: (report, comparison), or why it failed."""
+    cmd = [varimp, "fit", path, "-o", stem + ".vif", "--report", stem + ".json", "--mesh", stem + ".off",
+           "--tolerance", a.tolerance, "--threads", a.threads, "--quiet"] + shlex.split(a.extra)
+    p, _ = run(cmd)
+    if p.returncode != 0:
+        return p.stderr.strip()[:120]
+    return json.load(open(stem + ".json")), compare(a.varimp, path, stem + ".off", a.away_from_holes)
+
+
+def fit_seconds(rep):
+    """The fit's own time: the whole command less the meshing for --mesh."""
+    return rep["seconds"]["total"] - rep["seconds"]["mesh"]
+
+
+def side_by_side(result):
+    """The cells of one side of the baseline table."""
+    if isinstance(result, str):
+        return "failed: " + result + " | | | | | |"
+    rep, cmp = result
+    pct = lambda k: f"{100 * cmp[k]:.3f}" if k in cmp else "?"
+    return (f"{fit_seconds(rep):.1f} | {rep['centers']} | {len(rep['iterations'])} | {rep['mesh_checks']} "
+            f"| {pct('hausdorff_ref_to_other')} | {pct('hausdorff_other_to_ref')} "
+            f"| {cmp.get('euler_ref', '?')} / {cmp.get('euler_other', '?')}")
+
+
 def peers(a, path, stem, centers):
     """Run the requested peers on one mesh; returns the cells of the peer table's row."""
     cells = []
@@ -81,25 +111,24 @@ def main():
     ap.add_argument("--poisson", help="the poisson_peer program: run CGAL's Poisson reconstruction beside")
     ap.add_argument("--openvdb", action="store_true", help="run OpenVDB's level set beside (openvdb_peer.py)")
     ap.add_argument("--resolution", default="512", help="OpenVDB voxel = diagonal / this (default 512)")
+    ap.add_argument("--baseline", help="another varimp to fit each mesh with the same flags, just before this one")
     ap.add_argument("--away-from-holes", type=float, default=0.01,
                     help="also judge our mesh without what lies within this fraction of the diagonal of the "
                          "input's holes (default 0.01; 0: off)")
     a = ap.parse_args()
     os.makedirs(a.out, exist_ok=True)
     names = a.names or sorted(f for f in os.listdir(a.meshes) if f.rsplit(".", 1)[-1] in ("obj", "off", "ply", "stl"))
-    rows, peer_rows = [], []
+    rows, peer_rows, baseline_rows = [], [], []
     for name in names:
         path = os.path.join(a.meshes, name)
         stem = os.path.join(a.out, name.rsplit(".", 1)[0])
-        cmd = [a.varimp, "fit", path, "-o", stem + ".vif", "--report", stem + ".json", "--mesh", stem + ".off",
-               "--tolerance", a.tolerance, "--threads", a.threads, "--quiet"] + shlex.split(a.extra)
-        p, wall = run(cmd)
-        if p.returncode != 0:
-            rows.append(f"| {name} | failed: {p.stderr.strip()[:120]} |")
+        base = fit_and_judge(a, a.baseline, path, stem + ".baseline") if a.baseline else None
+        ours = fit_and_judge(a, a.varimp, path, stem)
+        if isinstance(ours, str):
+            rows.append(f"| {name} | failed: {ours} |")
             print(rows[-1], file=sys.stderr)
             continue
-        rep = json.load(open(stem + ".json"))
-        cmp = compare(a.varimp, path, stem + ".off", a.away_from_holes)
+        rep, cmp = ours
         s = rep["seconds"]
         pct = lambda k: f"{100 * cmp[k]:.3f}" if k in cmp else "?"
         rows.append(
@@ -110,6 +139,12 @@ def main():
             f"| {cmp.get('components_ref', '?')} / {cmp.get('components_other', '?')} | {cmp.get('closed_other', '?')} "
             f"| {away(cmp)} |")
         print(rows[-1], file=sys.stderr, flush=True)
+        if a.baseline:
+            cells = [side_by_side(x) for x in (base, ours)]
+            ratio = (f"{fit_seconds(rep) / fit_seconds(base[0]):.2f}" if not isinstance(base, str) and fit_seconds(base[0]) > 0
+                     else "?")
+            baseline_rows.append(f"| {name} | {cells[0]} | {cells[1]} | {ratio} |")
+            print(baseline_rows[-1], file=sys.stderr, flush=True)
         if a.poisson or a.openvdb:
             peer_rows.append(f"| {name} | {s['total']:.1f} | {judged(cmp)} | {32 * rep['centers'] / 1e6:.2f} "
                              f"| {peers(a, path, stem, rep['centers'])} |")
@@ -132,6 +167,13 @@ def main():
         print(head)
         print("|" + "---|" * (head.count("|") - 1))
         for r in peer_rows:
+            print(r)
+    if baseline_rows:
+        one = "fit s | centres | rounds | checks | H in→out % | H out→in % | Euler in / out"
+        print()
+        print(f"| mesh | baseline: {one} | this: {one} | fit time this / baseline |")
+        print("|" + "---|" * 16)
+        for r in baseline_rows:
             print(r)
 
 

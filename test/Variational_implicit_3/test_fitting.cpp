@@ -406,7 +406,9 @@ TEST(FittingRealMesh, SpotConvergesAndKeepsItsTopology)
 // check claims convergence and meshes with extra handles (measured on the session's Zen 3 machine:
 // Euler -16, 0.205% from the input; on the Zen 5 of earlier sessions Euler -2, 0.153%). With the
 // check the mesh it returns has the input's genus and is within the tolerance both ways. A new check
-// must keep this test passing.
+// must keep this test passing on the mesh users get: the checked mesh is Surface_mesher's default
+// mesh today; a check that meshes otherwise must mesh f here with mesh_implicit_surface() (a grid
+// check at 4x the tolerance passed its own mesh while Surface_mesher's had Euler -12, measured).
 TEST(FittingRealMesh, CheburashkaMeshCheckKeepsTheGenus)
 {
   const std::string path = std::string(VARIMP_TEST_MESHES_DIR) + "/cheburashka.obj";
