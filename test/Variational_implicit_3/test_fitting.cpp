@@ -294,9 +294,21 @@ TEST(Fitting, PhasesAreAnnouncedAsTheyStart)
 {
   const Soup t = torus(1.0, 0.35, 48, 24);
   std::vector<std::string> phases;
+  std::vector<std::size_t> told;  // the iterations the per-iteration callback saw
   VI::Fitting_report r;
-  fit(t, VI::Fitting_options().tolerance(3e-3).phase_callback([&](const char* p) { phases.emplace_back(p); }), r);
+  fit(t,
+      VI::Fitting_options()
+          .tolerance(3e-3)
+          .phase_callback([&](const char* p) { phases.emplace_back(p); })
+          .callback([&](const VI::Fitting_iteration& it) {
+            told.push_back(it.iteration);
+            return true;
+          }),
+      r);
   ASSERT_TRUE(r.converged) << r.stop_reason;
+  // Every iteration reaches the callback, the converging one included.
+  ASSERT_EQ(told.size(), r.iterations.size());
+  for(std::size_t i = 0; i < told.size(); ++i) EXPECT_EQ(told[i], i + 1);
   ASSERT_FALSE(phases.empty());
   EXPECT_EQ(phases.front(), "solve");
   auto count = [&](const char* p) { return std::size_t(std::count(phases.begin(), phases.end(), std::string(p))); };

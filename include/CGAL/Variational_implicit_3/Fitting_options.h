@@ -111,7 +111,8 @@ public:
   Fitting_options& seed(unsigned long s) { seed_ = s; return *this; }
   /// Threads for TBB and OpenBLAS together; 0 (default) leaves both as they are.
   Fitting_options& threads(int n) { threads_ = n; return *this; }
-  /// The per-iteration callback.
+  /// The per-iteration callback: called after every iteration with its figures, the last one
+  /// included; returning false stops the fit ("callback"), except after the iteration that converged.
   Fitting_options& callback(Callback c) { callback_ = std::move(c); return *this; }
   /// Check convergence on the mesh users get (default true): when the samples say the fit is within
   /// the tolerance, mesh the zero set as `mesh_implicit_surface()` does by default and measure every

@@ -205,8 +205,10 @@ public:
         report_.max_error = reached;
         options_.model_callback()(fi, snapshot);
       }
+      // Every iteration is told, the converging one too (its answer then changes nothing).
+      const bool go_on = !options_.callback() || options_.callback()(fi);
       if(passes(m)) { report_.converged = true; report_.stop_reason = "converged"; break; }
-      if(options_.callback() && !options_.callback()(fi)) { report_.stop_reason = "callback"; break; }
+      if(!go_on) { report_.stop_reason = "callback"; break; }
       if(it >= options_.max_iterations()) { report_.stop_reason = "max_iterations"; break; }
       if(options_.time_budget() > 0 && seconds_since(start_) >= options_.time_budget()) { report_.stop_reason = "time_budget"; break; }
       if(m.unchecked) { report_.stop_reason = m.mesher_failed ? "mesh_check_failed" : "mesh_check_limit"; break; }
