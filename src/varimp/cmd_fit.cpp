@@ -133,10 +133,12 @@ int run(const std::vector<std::string>& args)
   VI::internal::check_fitting_options(o);  // refuse bad options before reading a large mesh
 
   const bool quiet = a.has("--quiet"), bar = !quiet && ::isatty(2);
-  // The bar: the last iteration's figures, then what the fit is doing now (a mesh check takes seconds).
+  // The bar: the last iteration's figures, then the phase running now (a mesh check takes seconds);
+  // between an iteration's end and the next phase (or the end of the fit) no phase is shown.
   std::string figures = "  starting", doing = "solve";
   auto draw = [&] {
-    std::fprintf(stderr, "\r%s  [%s]%-18s", figures.c_str(), doing.c_str(), "");
+    const std::string shown = doing.empty() ? "" : "  [" + doing + "]";
+    std::fprintf(stderr, "\r%s%s%-20s", figures.c_str(), shown.c_str(), "");
     std::fflush(stderr);
   };
   if(bar)
@@ -150,7 +152,7 @@ int run(const std::vector<std::string>& args)
       std::snprintf(line, sizeof line, "  iteration %3zu  centres %6zu  max error %.2e (target %.1e)  sign errors %zu  %.1f s",
                     it.iteration, it.centers, it.max_error, o.tolerance(), it.sign_errors, it.seconds);
       figures = line;
-      doing = "select";
+      doing.clear();  // the converging iteration is told too: "select" would not be true of it
       draw();
     }
     return true;

@@ -41,6 +41,17 @@ std::size_t components(const Mesh& m)
 
 long euler(const Mesh& m) { return long(m.number_of_vertices()) - long(m.number_of_edges()) + long(m.number_of_faces()); }
 
+// A shared real mesh, and why a test on it cannot run here ("" if it can): the shared meshes may be
+// absent (the suite must still run without them), and VARIMP_TEST_QUICK leaves out the fits that
+// take `length` (null: a test that stays short when quick).
+std::string shared_mesh(const char* name) { return std::string(VARIMP_TEST_MESHES_DIR) + "/" + name; }
+std::string skip_reason(const std::string& path, const char* length)
+{
+  if(!std::ifstream(path)) return std::string("shared test meshes not found at ") + VARIMP_TEST_MESHES_DIR;
+  if(length && std::getenv("VARIMP_TEST_QUICK")) return std::string(length) + "; run without VARIMP_TEST_QUICK";
+  return "";
+}
+
 // Meshes f at the default criteria and checks that it is one closed sphere-like surface.
 Mesh expect_one_closed_sphere(const Function& f)
 {
@@ -397,8 +408,8 @@ TEST(FittingBadInput, OptionsOutOfRange)
 // A real scanned mesh: spot (CC0), closed, genus 0.
 TEST(FittingRealMesh, SpotConvergesAndKeepsItsTopology)
 {
-  const std::string path = std::string(VARIMP_TEST_MESHES_DIR) + "/spot.obj";
-  if(!std::ifstream(path)) GTEST_SKIP() << "shared test meshes not found at " << VARIMP_TEST_MESHES_DIR;
+  const std::string path = shared_mesh("spot.obj");
+  if(const std::string why = skip_reason(path, nullptr); !why.empty()) GTEST_SKIP() << why;
   const bool quick = std::getenv("VARIMP_TEST_QUICK") != nullptr;
   const Soup s = VI::read_triangle_soup<Kernel>(path);
   VI::Fitting_report r;
@@ -412,8 +423,6 @@ TEST(FittingRealMesh, SpotConvergesAndKeepsItsTopology)
   EXPECT_LT(worst, 1.5 * tol);
 }
 
-// A fit that needs more centres than the dense solver's limit (16,000): spot at 4e-4 of the diagonal
-// took about 20,000 (measured), the last iterations solved iteratively.
 // What the mesh check finds and samples miss: at the default tolerance cheburashka's fit without the
 // check claims convergence and meshes with extra handles (measured on the session's Zen 3 machine:
 // Euler -16, 0.205% from the input; on the Zen 5 of earlier sessions Euler -2, 0.153%). With the
@@ -423,9 +432,8 @@ TEST(FittingRealMesh, SpotConvergesAndKeepsItsTopology)
 // check at 4x the tolerance passed its own mesh while Surface_mesher's had Euler -12, measured).
 TEST(FittingRealMesh, CheburashkaMeshCheckKeepsTheGenus)
 {
-  const std::string path = std::string(VARIMP_TEST_MESHES_DIR) + "/cheburashka.obj";
-  if(!std::ifstream(path)) GTEST_SKIP() << "shared test meshes not found at " << VARIMP_TEST_MESHES_DIR;
-  if(std::getenv("VARIMP_TEST_QUICK")) GTEST_SKIP() << "an 80-second fit; run without VARIMP_TEST_QUICK";
+  const std::string path = shared_mesh("cheburashka.obj");
+  if(const std::string why = skip_reason(path, "an 80-second fit"); !why.empty()) GTEST_SKIP() << why;
   const Soup s = VI::read_triangle_soup<Kernel>(path);
   VI::Fitting_report r;
   fit(s, VI::Fitting_options(), r);
@@ -444,11 +452,12 @@ TEST(FittingRealMesh, CheburashkaMeshCheckKeepsTheGenus)
   EXPECT_LE(worst, 1e-3 * 1.0001);  // mesh -> input; input -> zero set is in r.max_error (converged)
 }
 
+// A fit that needs more centres than the dense solver's limit (16,000): spot at 4e-4 of the diagonal
+// took about 20,000 (measured), the last iterations solved iteratively.
 TEST(FittingRealMesh, SpotBeyondTheDenseLimitConverges)
 {
-  const std::string path = std::string(VARIMP_TEST_MESHES_DIR) + "/spot.obj";
-  if(!std::ifstream(path)) GTEST_SKIP() << "shared test meshes not found at " << VARIMP_TEST_MESHES_DIR;
-  if(std::getenv("VARIMP_TEST_QUICK")) GTEST_SKIP() << "a three-minute fit; run without VARIMP_TEST_QUICK";
+  const std::string path = shared_mesh("spot.obj");
+  if(const std::string why = skip_reason(path, "a three-minute fit"); !why.empty()) GTEST_SKIP() << why;
   const Soup s = VI::read_triangle_soup<Kernel>(path);
   VI::Fitting_report r;
   const double tol = 4e-4;
@@ -475,9 +484,8 @@ TEST(FittingRealMesh, SpotBeyondTheDenseLimitConverges)
 // found 0.90%, against 0.35% for the function checked at iteration 22 (measured).
 TEST(FittingRealMesh, StoppedShortKeepsTheBestCheckedFunction)
 {
-  const std::string path = std::string(VARIMP_TEST_MESHES_DIR) + "/teapot.obj";
-  if(!std::ifstream(path)) GTEST_SKIP() << "shared test meshes not found at " << VARIMP_TEST_MESHES_DIR;
-  if(std::getenv("VARIMP_TEST_QUICK")) GTEST_SKIP() << "a one-minute fit; run without VARIMP_TEST_QUICK";
+  const std::string path = shared_mesh("teapot.obj");
+  if(const std::string why = skip_reason(path, "a one-minute fit"); !why.empty()) GTEST_SKIP() << why;
   const Soup s = VI::read_triangle_soup<Kernel>(path);
   VI::Fitting_report r;
   const Function f = fit(s, VI::Fitting_options(), r);

@@ -1,8 +1,8 @@
 // Copyright (c) 2026 The Variational_implicit_3 developers.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// The fit's zero-set check without a mesher: the zero set of f extracted on a grid that is refined
-// only where the zero set can pass, by marching tetrahedra.
+// A zero set as a triangle mesh without a mesher: the zero set of f extracted on a grid that is
+// refined only where the zero set can pass, by marching tetrahedra.
 //
 // - A cube around the domain ball is cut into `coarse` cells a side and f is evaluated at every node;
 //   cells that may hold a zero are split in eight, level by level, down to about `cell` (or coarser,
@@ -39,8 +39,10 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <unordered_map>
 #include <unordered_set>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
