@@ -37,13 +37,13 @@ struct Is_mesh_oracle<Mesh_oracle_3<M, G>> : std::true_type {};
 // is judged on the very mesh a user extracts (and `varimp fit --mesh` can reuse it). Meshing asks
 // millions of values: the far field pays for itself from the first call.
 inline void mesh_zero_set_for_check(const Cubic_rbf_model& model, std::vector<std::array<double, 3>>& points,
-                                    std::vector<std::array<std::size_t, 3>>& triangles)
+                                    std::vector<std::array<std::size_t, 3>>& triangles, const std::atomic<bool>* cancel)
 {
   typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
   typedef CGAL::Surface_mesh<K::Point_3> Mesh;
   const Variational_implicit_function_3<K> f(model, Evaluation_options().force_far_field(true));
   Mesh mesh;
-  mesh_implicit_surface(f, mesh);
+  mesh_implicit_surface(f, mesh, Surface_meshing_options().cancel_flag(cancel));
   points.clear();
   triangles.clear();
   std::vector<std::size_t> index(mesh.number_of_vertices() + mesh.number_of_removed_vertices());
@@ -84,7 +84,10 @@ inline void mesh_zero_set_for_check(const Cubic_rbf_model& model, std::vector<st
 /// zero set meshed as `mesh_implicit_surface()` meshes it, every vertex measured — or at a cap; the
 /// report says which. Samples within
 /// 1% of the diagonal of a hole's rim, and volume samples whose winding number is ambiguous, do not
-/// count: an open surface cannot be followed across its holes.
+/// count: an open surface cannot be followed across its holes. An input whose every feature lies
+/// below the tolerance or the offset can give a function that encloses no volume: the report says so
+/// (`Fitting_report::encloses_volume` false, `max_error` infinite). The loop stops within about a
+/// second of `options.cancel_flag()` being raised, with the best function so far.
 ///
 /// \param oracle the surface to follow (distances and inside/outside)
 /// \param options tolerance, caps, offset, seed, threads, callbacks
@@ -92,6 +95,8 @@ inline void mesh_zero_set_for_check(const Cubic_rbf_model& model, std::vector<st
 /// \throws Variational_implicit_3::Invalid_input_error for options out of range.
 /// \throws Variational_implicit_3::Resource_error if `options.max_centers()` would need more memory
 ///         than the machine has (the message gives the estimate).
+/// \throws Variational_implicit_3::Interrupted_error if `options.cancel_flag()` is raised before the
+///         first iteration finished (later, the fit returns its best function so far).
 template <class TriangleMesh, class Gt>
 Variational_implicit_function_3<Gt>
 make_variational_implicit(const Variational_implicit_3::Mesh_oracle_3<TriangleMesh, Gt>& oracle,
@@ -118,7 +123,8 @@ make_variational_implicit(const Variational_implicit_3::Mesh_oracle_3<TriangleMe
 /// \param np optional named parameters: `vertex_point_map` (default `get(CGAL::vertex_point, mesh)`)
 /// \throws Variational_implicit_3::Invalid_input_error for a mesh without usable faces,
 ///         non-finite coordinates or a flat mesh, and for options out of range.
-/// \throws Variational_implicit_3::Resource_error see the oracle overload.
+/// \throws Variational_implicit_3::Resource_error, Variational_implicit_3::Interrupted_error see the
+///         oracle overload.
 template <class FaceGraph, class NamedParameters = CGAL::parameters::Default_named_parameters,
           class = std::enable_if_t<!Variational_implicit_3::internal::Is_mesh_oracle<FaceGraph>::value>>
 Variational_implicit_function_3<typename Variational_implicit_3::internal::Oracle_default_traits<FaceGraph>::type>

@@ -13,16 +13,95 @@
 #include <CGAL/Variational_implicit_3/read_triangle_soup.h>
 #include <CGAL/make_variational_implicit.h>
 
+#include <atomic>
 #include <chrono>
+#include <cmath>
+#include <csignal>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <iostream>
+#include <limits>
+#include <memory>
+#include <signal.h>
+#include <sstream>
 #include <unistd.h>
 
 namespace {
 
 namespace VI = CGAL::Variational_implicit_3;
 typedef varimp::Kernel K;
+
+// SIGINT and SIGTERM: the first raises the fit's cancel flag (the fit stops with its best function,
+// written as usual); a second one ends the process at once. Installed whatever the signals' inherited
+// disposition: a fit started in the background by a script inherits SIGINT ignored, and a user's
+// `timeout -s INT` or job control must still reach it.
+std::atomic<bool> stop_requested{false};
+volatile std::sig_atomic_t stop_signal = 0;
+
+extern "C" void on_stop_signal(int sig)
+{
+  if(stop_requested.load()) ::_exit(128 + sig);
+  stop_signal = sig;
+  stop_requested.store(true);
+}
+
+void install_stop_handlers()
+{
+  struct sigaction sa;
+  std::memset(&sa, 0, sizeof sa);
+  sa.sa_handler = on_stop_signal;
+  sigemptyset(&sa.sa_mask);
+  sa.sa_flags = SA_RESTART;
+  ::sigaction(SIGINT, &sa, nullptr);
+  ::sigaction(SIGTERM, &sa, nullptr);
+}
+
+// The exit codes (see `varimp --help`).
+constexpr int exit_not_converged = 3, exit_empty = 4;
+
+// How a fit ended, as the report's "outcome" says it.
+const char* outcome_of(const VI::Fitting_report& r, bool interrupted)
+{
+  if(interrupted) return "interrupted";
+  if(!r.encloses_volume) return "empty";
+  return r.converged ? "converged" : "not_converged";
+}
+
+// The largest extent of a part of the input (its bounding box's diagonal), a fraction of the input's
+// diagonal: what the tolerance and the offset must stay well below for the fit to enclose it.
+template <class Oracle>
+double largest_part_extent(const Oracle& oracle)
+{
+  const auto& points = oracle.points();
+  const auto& triangles = oracle.triangles();
+  std::vector<CGAL::Bbox_3> boxes(oracle.parts().size());
+  for(std::size_t t = 0; t < triangles.size(); ++t)
+    for(std::size_t v : triangles[t]) boxes[oracle.part(t)] += points[v].bbox();
+  double largest = 0;
+  for(const CGAL::Bbox_3& b : boxes)
+    if(b.xmax() >= b.xmin())
+      largest = (std::max)(largest, std::sqrt(CGAL::square(b.xmax() - b.xmin()) + CGAL::square(b.ymax() - b.ymin()) +
+                                              CGAL::square(b.zmax() - b.zmin())));
+  return largest / CGAL::to_double(oracle.diagonal());
+}
+
+// What to tell a user whose fit encloses nothing.
+template <class Oracle>
+std::string why_empty(const Oracle& oracle, const VI::Fitting_options& o)
+{
+  std::ostringstream s;
+  s.precision(2);
+  const double part = largest_part_extent(oracle);
+  s << "the fitted function encloses no volume (its zero set is empty or cannot be meshed): ";
+  if(part < 10 * o.tolerance() || part < 4 * o.offset())
+    s << "the input's largest part spans " << part << " of its diagonal, not far above the tolerance (" << o.tolerance()
+      << ") or the offset (" << o.offset() << "); give both well below it (for instance --tolerance " << part / 20
+      << " --offset " << part / 4 << ") or fit the parts apart";
+  else
+    s << "try a smaller --offset, or --orientation per-component if the input's shells are nested";
+  return s.str();
+}
 
 // What `--mesh` wrote: its size, how far its farthest vertex lies from the input (a fraction of the
 // diagonal; caps over the input's holes included), and whether it is the mesh check's own mesh.
@@ -45,7 +124,8 @@ double largest_distance_to(const Oracle& oracle, const varimp::Mesh& mesh)
   return std::sqrt(d2);
 }
 
-void write_report(const std::string& path, const VI::Fitting_report& r, const Written_mesh* mesh, double total_seconds)
+void write_report(const std::string& path, const VI::Fitting_report& r, const char* outcome, const Written_mesh* mesh,
+                  double total_seconds)
 {
   using varimp::json_number;
   using varimp::json_string;
@@ -81,7 +161,8 @@ void write_report(const std::string& path, const VI::Fitting_report& r, const Wr
     os << "\n  ],\n  \"centers\": " << r.centers << ",\n  \"max_error\": " << json_number(r.max_error)
        << ",\n  \"mean_error\": " << json_number(r.mean_error) << ",\n  \"sign_errors\": " << r.sign_errors
        << ",\n  \"converged\": " << (r.converged ? "true" : "false")
-       << ",\n  \"stop_reason\": " << json_string(r.stop_reason)
+       << ",\n  \"stop_reason\": " << json_string(r.stop_reason) << ",\n  \"outcome\": " << json_string(outcome)
+       << ",\n  \"encloses_volume\": " << (r.encloses_volume ? "true" : "false")
        << ",\n  \"mesh_checks\": " << r.mesh_checks;
     if(mesh)
       os << ",\n  \"mesh\": {\"vertices\": " << mesh->vertices << ", \"faces\": " << mesh->faces
@@ -116,6 +197,11 @@ int run(const std::vector<std::string>& args)
   if(a.has("--montage") && (montage.size() < 4 || montage.substr(montage.size() - 4) != ".png"))
     throw varimp::Usage_error("--montage writes a PNG picture: give it a name ending in .png");
   const auto start = std::chrono::steady_clock::now();
+  // Every output is checked before the work: a fit of minutes must not end in "cannot write".
+  varimp::check_output_path(a.text("-o"), "the model");
+  if(a.has("--report")) varimp::check_output_path(a.text("--report"), "the report");
+  if(a.has("--mesh")) varimp::check_mesh_path(a.text("--mesh"), "the mesh");
+  if(a.has("--montage")) varimp::check_output_path(montage, "the montage");
 
   VI::Fitting_options o;
   o.tolerance(a.real("--tolerance", 1e-3));
@@ -131,6 +217,8 @@ int run(const std::vector<std::string>& args)
   o.seed(static_cast<unsigned long>(seed)).threads(int(threads)).mesh_check(!a.has("--no-mesh-check"));
   o.oracle_options(varimp::oracle_options(a));
   VI::internal::check_fitting_options(o);  // refuse bad options before reading a large mesh
+  install_stop_handlers();
+  o.cancel_flag(&stop_requested);
 
   const bool quiet = a.has("--quiet"), bar = !quiet && ::isatty(2);
   // The bar: the last iteration's figures, then the phase running now (a mesh check takes seconds);
@@ -172,33 +260,61 @@ int run(const std::vector<std::string>& args)
   }
 
   VI::Fitting_report report;
-  const CGAL::Variational_implicit_function_3<K> f = CGAL::make_variational_implicit(oracle, o, &report);
+  std::unique_ptr<CGAL::Variational_implicit_function_3<K>> fitted;
+  try {
+    fitted = std::make_unique<CGAL::Variational_implicit_function_3<K>>(CGAL::make_variational_implicit(oracle, o, &report));
+  } catch(const VI::Interrupted_error&) {  // no iteration finished: nothing but the report to write
+    if(bar) std::fputc('\n', stderr);
+    report.seconds_oracle += oracle_build;
+    const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if(a.has("--report")) write_report(a.text("--report"), report, "interrupted", nullptr, total);
+    std::cerr << "varimp fit: interrupted before the first iteration finished: no model written"
+              << (a.has("--report") ? " (the report says so)" : "") << "\n";
+    return 128 + int(stop_signal);
+  }
+  const CGAL::Variational_implicit_function_3<K>& f = *fitted;
   report.seconds_oracle += oracle_build;
   if(bar) std::fputc('\n', stderr);
   if(!quiet)
     for(const std::string& w : report.warnings) std::cerr << "warning: " << w << "\n";
   varimp::write_atomically(a.text("-o"), [&](const std::string& tmp) { VI::write_VIF(tmp, f); });
+  // Interrupted during the fit, the best function so far is written with its mesh; interrupted
+  // while meshing it, the mesh is left out (a second signal ends the process at once).
+  const bool fit_interrupted = report.stop_reason == "interrupted";
+  bool interrupted = fit_interrupted || stop_requested.load();
 
   Written_mesh written;
-  if(a.has("--mesh")) {
+  bool mesh_written = false;
+  if(a.has("--mesh") && report.encloses_volume) {
     const auto t_mesh = std::chrono::steady_clock::now();
     varimp::Mesh mesh;
     const bool default_criteria = !a.has("--facet-distance") && !a.has("--facet-size") && !a.has("--angle");
     written.checked = default_criteria && !report.surface_points.empty();
-    if(written.checked) {  // the mesh check's mesh: no second meshing
-      std::vector<varimp::Mesh::Vertex_index> v;
-      for(const auto& p : report.surface_points) v.push_back(mesh.add_vertex(K::Point_3(p[0], p[1], p[2])));
-      for(const auto& t : report.surface_triangles) mesh.add_face(v[t[0]], v[t[1]], v[t[2]]);
-    } else {
-      VI::mesh_implicit_surface(f, mesh, varimp::meshing_options(a, report.diagonal));
+    try {
+      if(written.checked) {  // the mesh check's mesh: no second meshing
+        std::vector<varimp::Mesh::Vertex_index> v;
+        for(const auto& p : report.surface_points) v.push_back(mesh.add_vertex(K::Point_3(p[0], p[1], p[2])));
+        for(const auto& t : report.surface_triangles) mesh.add_face(v[t[0]], v[t[1]], v[t[2]]);
+      } else {
+        VI::Surface_meshing_options mo = varimp::meshing_options(a, report.diagonal);
+        if(!interrupted) mo.cancel_flag(&stop_requested);
+        VI::mesh_implicit_surface(f, mesh, mo);
+      }
+      varimp::write_mesh(a.text("--mesh"), mesh);
+      mesh_written = true;
+      written.vertices = mesh.number_of_vertices();
+      written.faces = mesh.number_of_faces();
+      written.max_distance = largest_distance_to(oracle, mesh) / report.diagonal;
+    } catch(const VI::Interrupted_error&) {
+      interrupted = true;
+    } catch(const VI::Invalid_input_error&) {  // the mesher found nothing: the result encloses nothing it can mesh
+      report.encloses_volume = false;
+      report.max_error = std::numeric_limits<double>::infinity();
     }
-    varimp::write_mesh(a.text("--mesh"), mesh);
-    written.vertices = mesh.number_of_vertices();
-    written.faces = mesh.number_of_faces();
-    written.max_distance = largest_distance_to(oracle, mesh) / report.diagonal;
     written.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_mesh).count();
   }
-  if(a.has("--montage")) {  // up to 6 iterations, evenly spread, first and last included (Yngve & Turk's Fig. 1)
+  interrupted = interrupted || stop_requested.load();
+  if(a.has("--montage") && !interrupted) {  // up to 6 iterations, evenly spread, first and last included (Yngve & Turk's Fig. 1)
     std::vector<varimp::V3> input_points;
     for(const auto& p : soup.points) input_points.push_back({{p.x(), p.y(), p.z()}});
     const varimp::View view = varimp::view_of(input_points);
@@ -218,19 +334,32 @@ int run(const std::vector<std::string>& args)
     varimp::write_png(montage, varimp::montage(tiles, shown > 4 ? 3 : int(shown)));
   }
   const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  if(a.has("--report")) write_report(a.text("--report"), report, a.has("--mesh") ? &written : nullptr, total);
-  if(!quiet)
+  const char* outcome = outcome_of(report, interrupted);
+  if(a.has("--report")) write_report(a.text("--report"), report, outcome, mesh_written ? &written : nullptr, total);
+  if(!quiet && report.encloses_volume)
     std::cerr << (report.converged ? "converged" : "not converged (" + report.stop_reason + ")") << ": " << report.centers
               << " centres, max error " << report.max_error << " of the diagonal (target " << o.tolerance() << "), "
               << report.sign_errors << " sign errors, " << total << " s\n";
-  if(!quiet && a.has("--mesh"))
+  if(!quiet && mesh_written)
     std::cerr << "mesh: " << written.vertices << " vertices, " << written.faces << " faces, every vertex within "
               << written.max_distance << " of the diagonal of the input\n";
-  if(!quiet && !report.converged && !report.worst.empty())
+  if(!quiet && report.encloses_volume && !report.converged && !fit_interrupted && !report.worst.empty())
     std::cerr << "largest error " << report.worst.front().error << " near (" << report.worst.front().point[0] << ", "
               << report.worst.front().point[1] << ", " << report.worst.front().point[2]
               << ") — see \"worst\" in the report (thin walls or sharp features need more centres)\n";
-  return (a.has("--require-convergence") && !report.converged) ? 3 : 0;
+  if(interrupted) {
+    std::cerr << "varimp fit: interrupted (" << (stop_signal == SIGTERM ? "SIGTERM" : "SIGINT") << "): "
+              << (fit_interrupted ? "wrote the best function so far" : "wrote the fitted function")
+              << (a.has("--mesh") ? (mesh_written ? " and its mesh" : ", not its mesh") : "")
+              << (a.has("--report") ? ", and the report" : "") << "\n";
+    return 128 + int(stop_signal);
+  }
+  if(!report.encloses_volume) {
+    std::cerr << "varimp fit: " << why_empty(oracle, o) << " (model" << (a.has("--report") ? " and report" : "")
+              << " written, no mesh)\n";
+    return exit_empty;
+  }
+  return (a.has("--require-convergence") && !report.converged) ? exit_not_converged : 0;
 }
 
 const varimp::Register_command reg("fit",
@@ -238,7 +367,10 @@ const varimp::Register_command reg("fit",
    "             [--offset REL] [--seed S] [--threads T] [--require-convergence] [--report REPORT.json]\n"
    "             [--mesh OUT_MESH [--facet-distance REL] [--facet-size REL] [--angle DEG]] [--montage PICTURE.png]\n"
    "             [--dense-limit N] [--no-mesh-check] [--orientation MODE] [--quiet]\n"
-   "      fit a variational implicit surface to a mesh (exit 3 with --require-convergence if not converged);\n"
+   "      fit a variational implicit surface to a mesh (exit 3 with --require-convergence if not converged,\n"
+   "      4 if the result encloses no volume, 130/143 after SIGINT/SIGTERM: the best function so far is\n"
+   "      written, with its report and mesh; a second signal ends it at once); every output is checked\n"
+   "      before the work starts;\n"
    "      defaults: tolerance 1e-3, max-centers 50000, max-iterations 60, offset 0.01; up to dense-limit\n"
    "      (16000) centres the solve is dense, beyond it iterative (O(centres) memory); convergence is\n"
    "      confirmed on the meshed zero set, every vertex measured (--no-mesh-check: on samples only);\n"

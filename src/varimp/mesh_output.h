@@ -12,6 +12,8 @@
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 #include <CGAL/Variational_implicit_3/internal/thread_limit.h>
 
+#include <algorithm>
+#include <cctype>
 #include <string>
 
 namespace varimp {
@@ -36,6 +38,16 @@ inline CGAL::Variational_implicit_3::Surface_meshing_options meshing_options(con
   if(a.has("--facet-distance") && !(o.facet_distance() > 0)) throw Usage_error("--facet-distance must be positive");
   if(a.has("--facet-size") && !(o.facet_size() > 0)) throw Usage_error("--facet-size must be positive");
   return o;
+}
+
+/// `check_output_path()` for a mesh, whose format comes from its extension.
+inline void check_mesh_path(const std::string& path, const std::string& what)
+{
+  std::string ext = path.substr((std::min)(path.size(), path.find_last_of('.')));
+  for(char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+  if(ext != ".off" && ext != ".obj" && ext != ".ply" && ext != ".stl")
+    throw Usage_error(what + " '" + path + "' has no mesh extension: use .off, .obj, .ply or .stl");
+  check_output_path(path, what);
 }
 
 /// Writes `mesh` to `path` (format by extension), never leaving a partial file.

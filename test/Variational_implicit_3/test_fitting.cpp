@@ -12,6 +12,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <atomic>
+#include <cmath>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
@@ -371,6 +373,95 @@ TEST(Fitting, CapsStopHonestly)
   EXPECT_EQ(rc.iterations.size(), 2u);
   EXPECT_EQ(rc.mesh_checks, 0u);  // the caller stopped it: no meshing behind its back
   EXPECT_TRUE(rc.surface_points.empty());
+}
+
+// A caller's cancel flag, raised here by the callback of the second iteration (deterministic: no
+// timing), stops the fit before it selects more constraints; the result is the better of the two
+// finished functions, and the report's figures are that function's.
+TEST(Fitting, CancelFlagStopsWithTheBestFunctionSoFar)
+{
+  const Soup t = torus(1.0, 0.2, 64, 24);
+  std::atomic<bool> stop{false};
+  std::vector<VI::Cubic_rbf_model> models;
+  VI::Fitting_report r;
+  const Function f = fit(t,
+                         VI::Fitting_options()
+                             .tolerance(1e-4)
+                             .cancel_flag(&stop)
+                             .model_callback([&](const VI::Fitting_iteration&, const VI::Cubic_rbf_model& m) { models.push_back(m); })
+                             .callback([&](const VI::Fitting_iteration& it) {
+                               if(it.iteration == 2) stop = true;
+                               return true;
+                             }),
+                         r);
+  EXPECT_EQ(r.stop_reason, "interrupted");
+  EXPECT_FALSE(r.converged);
+  EXPECT_TRUE(r.encloses_volume);
+  ASSERT_EQ(r.iterations.size(), 2u);
+  ASSERT_EQ(models.size(), 2u);
+  EXPECT_EQ(r.mesh_checks, 0u);  // stopped: no final meshing behind the caller's back
+  // The better one: fewer sign errors first, then the smaller maximum error.
+  const auto key = [](const VI::Fitting_iteration& it) { return std::make_pair(it.sign_errors, it.max_error); };
+  const std::size_t k = key(r.iterations[1]) <= key(r.iterations[0]) ? 1 : 0;
+  EXPECT_EQ(r.centers, r.iterations[k].centers);
+  EXPECT_DOUBLE_EQ(r.max_error, r.iterations[k].max_error);
+  EXPECT_EQ(r.sign_errors, r.iterations[k].sign_errors);
+  EXPECT_EQ(f.number_of_centers(), r.centers);
+  EXPECT_EQ(f.model().weights, models[k].weights);
+  EXPECT_DOUBLE_EQ(f.tolerance(), r.max_error);
+}
+
+// The meshers poll the flag at every evaluation: raised midway, the meshing stops at the next one
+// and leaves its output as it was.
+TEST(Fitting, CancelFlagStopsTheMesherMidway)
+{
+  std::atomic<bool> stop{false};
+  std::size_t calls = 0, raise_at = 2000;
+  const auto ball = [&](const Kernel::Point_3& p) {
+    if(++calls == raise_at) stop = true;
+    return std::sqrt(p.x() * p.x() + p.y() * p.y() + p.z() * p.z()) - 1.0;
+  };
+  Mesh m;
+  m.add_vertex(Kernel::Point_3(5, 5, 5));
+  const auto options = VI::Surface_meshing_options().facet_distance(1e-3).cancel_flag(&stop);
+  EXPECT_THROW(VI::mesh_implicit_surface(ball, {{0, 0, 0}}, 1.5, {{{0, 0, 0}}}, m, options), VI::Interrupted_error);
+  EXPECT_EQ(calls, raise_at);
+  EXPECT_EQ(m.number_of_vertices(), 1u);
+  stop = false;
+  raise_at = 0;  // never again
+  VI::mesh_implicit_surface(ball, {{0, 0, 0}}, 1.5, {{{0, 0, 0}}}, m, options);
+  EXPECT_GT(calls, 2 * 2000u);
+  EXPECT_TRUE(CGAL::is_closed(m));
+  EXPECT_EQ(euler(m), 2);
+}
+
+// Raised before the first iteration finished, there is no function to return.
+TEST(Fitting, CancelFlagBeforeTheFirstIterationThrows)
+{
+  std::atomic<bool> stop{true};
+  VI::Fitting_report r;
+  EXPECT_THROW(fit(torus(1.0, 0.35, 32, 16), VI::Fitting_options().cancel_flag(&stop), r), VI::Interrupted_error);
+  EXPECT_EQ(r.stop_reason, "interrupted");
+  EXPECT_TRUE(r.iterations.empty());
+  EXPECT_GT(r.input.faces, 0u);  // the report still tells what the input was
+}
+
+// Every feature below the tolerance and the offset: the function encloses nothing, and the report
+// says so instead of a small error.
+TEST(Fitting, ResultThatEnclosesNothingIsReportedEmpty)
+{
+  Soup s = sphere(1.0, 12, Kernel::Point_3(0, 0, 0));
+  const Soup far = sphere(1.0, 12, Kernel::Point_3(1e5, 0, 0));
+  const std::size_t n = s.points.size();
+  s.points.insert(s.points.end(), far.points.begin(), far.points.end());
+  for(const auto& t : far.triangles) s.triangles.push_back({{t[0] + n, t[1] + n, t[2] + n}});
+  VI::Fitting_report r;
+  const Function f = fit(s, VI::Fitting_options(), r);
+  EXPECT_FALSE(r.converged);
+  EXPECT_FALSE(r.encloses_volume);
+  EXPECT_TRUE(std::isinf(r.max_error)) << r.max_error;
+  Mesh m;
+  EXPECT_THROW(VI::mesh_implicit_surface(f, m), VI::Invalid_input_error);
 }
 
 TEST(Fitting, FaceGraphInputs)

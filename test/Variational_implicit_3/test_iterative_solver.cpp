@@ -15,6 +15,7 @@
 #  include <tbb/global_control.h>
 #endif
 
+#include <atomic>
 #include <random>
 
 namespace VI = CGAL::Variational_implicit_3;
@@ -220,6 +221,25 @@ TEST(IterativeSolver, WarmStartGivesTheColdAnswer)
   cold.solve();
   EXPECT_TRUE(cold.statistics().converged);
   EXPECT_LT(max_difference(warm, cold, -0.5, 0.5), 1e-6);
+}
+
+// A raised cancel flag stops a solve at its next iteration, the weights left as they were; lowered
+// again, the next solve converges as if nothing had happened.
+TEST(IterativeSolver, CancelFlagStopsTheIterations)
+{
+  Points p;
+  std::vector<double> h;
+  to_arrays(varimp_test::smooth_function_samples(2000, 1.0, {{0, 0, 0}}, 4), p, h);
+  std::atomic<bool> stop{true};
+  Iterative_cubic_rbf_solver s(small_subdomains());
+  s.set_cancel_flag(&stop);
+  s.add_constraints(p, h);
+  EXPECT_THROW(s.solve(), VI::Interrupted_error);
+  EXPECT_TRUE(s.weights().empty());
+  stop = false;
+  s.solve();
+  EXPECT_TRUE(s.statistics().converged);
+  EXPECT_GT(s.statistics().iterations, 0u);
 }
 
 #ifdef CGAL_LINKED_WITH_TBB

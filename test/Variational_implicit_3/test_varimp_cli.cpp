@@ -5,10 +5,13 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <set>
 #include <sstream>
 #include <string>
 #include <sys/wait.h>
@@ -182,4 +185,129 @@ TEST_F(Cli, BadMeshesGetOneLineAndNoOutput)
   expect_clean_failure(run("fit " + file("nan.off", "OFF\n4 1 0\n0 0 0\n1 0 nan\n0 1 0\n0 0 1\n3 0 1 2\n") + " -o " + model), 1, "");
   expect_clean_failure(run("fit " + file("garbage.off", "this is not a mesh\n") + " -o " + model), 1, "garbage.off");
   EXPECT_FALSE(exists(model));
+}
+
+namespace {
+
+// A top-level number of a report (its keys start a line, indented by two), NaN if absent or null.
+double json_value(const std::string& json, const std::string& key)
+{
+  const std::string prefix = "\n  \"" + key + "\": ";
+  const std::size_t at = json.find(prefix);
+  if(at == std::string::npos || json.compare(at + prefix.size(), 4, "null") == 0) return std::nan("");
+  return std::stod(json.substr(at + prefix.size()));
+}
+
+// The value after `keyword ` on its own line of a .vif model.
+double vif_value(const std::string& vif, const std::string& keyword)
+{
+  const std::size_t at = vif.find("\n" + keyword + " ");
+  return at == std::string::npos ? std::nan("") : std::stod(vif.substr(at + keyword.size() + 2));
+}
+
+} // namespace
+
+// A fit of minutes must not end in "cannot write": every output is checked first, and refused
+// with one line before anything else happens (no oracle summary, no model, no report, no leftovers).
+TEST_F(Cli, UnwritableOutputsAreRefusedBeforeAnyWork)
+{
+  const std::string mesh = off("torus.off", torus(1.0, 0.35, 32, 16));
+  const std::string model = dir + "/t.vif", missing = dir + "/no/such/folder";
+  const std::string fit = "fit " + mesh + " --tolerance 1e-2 ";
+  const std::pair<std::string, std::string> cases[] = {
+      {"-o " + missing + "/t.vif", missing + "/t.vif"},
+      {"-o " + dir, dir},  // a folder
+      {"-o " + model + " --report " + missing + "/t.json", missing + "/t.json"},
+      {"-o " + model + " --mesh " + missing + "/t.off", missing + "/t.off"},
+      {"-o " + model + " --montage " + missing + "/t.png", missing + "/t.png"},
+      {"-o " + model + " --report " + mesh + "/t.json", mesh},  // a file where a folder should be
+  };
+  for(const auto& [args, named] : cases) {
+    SCOPED_TRACE(args);
+    expect_clean_failure(run(fit + args), 1, named);
+    EXPECT_FALSE(exists(model));
+  }
+  // Nothing left in the folder but the input and the captured output.
+  std::set<std::string> left;
+  for(const auto& e : std::filesystem::directory_iterator(dir)) left.insert(e.path().filename().string());
+  EXPECT_EQ(left, (std::set<std::string>{"stderr", "stdout", "torus.off"}));
+  // A mesh's format comes from its extension: an unknown one is a usage error, caught as early.
+  const Result bad_ext = run(fit + "-o " + model + " --mesh " + dir + "/t.mesh");
+  EXPECT_EQ(bad_ext.status, 2) << bad_ext.err;
+  EXPECT_NE(bad_ext.err.find("use .off, .obj, .ply or .stl"), std::string::npos) << bad_ext.err;
+  EXPECT_FALSE(exists(model));
+}
+
+// Two unit spheres 1e5 apart: each is below the tolerance (1e-3 of the diagonal is 100), so the fit
+// encloses nothing. That is an exit code of its own with a message that says what to try, the
+// report written and saying so ("max_error": null, not a small number), and no mesh.
+TEST_F(Cli, ResultThatEnclosesNothingExitsFourWithItsReport)
+{
+  Soup s = sphere(1.0, 12);
+  const Soup far = sphere(1.0, 12, Kernel::Point_3(1e5, 0, 0));
+  const std::size_t n = s.points.size();
+  s.points.insert(s.points.end(), far.points.begin(), far.points.end());
+  for(const auto& t : far.triangles) s.triangles.push_back({{t[0] + n, t[1] + n, t[2] + n}});
+  const std::string mesh = off("two.off", s), report = dir + "/r.json", surface = dir + "/s.off";
+  const Result r = run("fit " + mesh + " -o " + dir + "/m.vif --report " + report + " --mesh " + surface);
+  EXPECT_EQ(r.status, 4) << r.err;
+  EXPECT_NE(r.err.find("encloses no volume"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("--tolerance"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("max error"), std::string::npos) << r.err;
+  EXPECT_FALSE(exists(surface));
+  const std::string json = slurp(report);
+  EXPECT_NE(json.find("\"outcome\": \"empty\""), std::string::npos) << json;
+  EXPECT_NE(json.find("\"encloses_volume\": false"), std::string::npos) << json;
+  EXPECT_NE(json.find("\"max_error\": null"), std::string::npos) << json;
+}
+
+namespace {
+
+// Runs `varimp args` in the background, sends it `signal` after `seconds`, and returns its status.
+int run_and_signal(const std::string& dir, const std::string& args, double seconds, const char* signal)
+{
+  const std::string status = dir + "/status";
+  const std::string script = std::string(VARIMP_TOOL_PATH) + " " + args + " >'" + dir + "/stdout' 2>'" + dir +
+                             "/stderr' </dev/null & pid=$!; sleep " + std::to_string(seconds) + "; kill -" + signal +
+                             " $pid; wait $pid; echo $? >'" + status + "'";
+  if(std::system(script.c_str()) != 0) return -1;  // std::system runs it with sh
+  return std::stoi(slurp(status));
+}
+
+} // namespace
+
+// SIGINT (or SIGTERM) stops a fit within seconds: the best function so far is written with its
+// report (outcome "interrupted", figures of the function written) and exit 130 (143); a fit
+// interrupted before its first iteration writes only its report, saying so.
+TEST_F(Cli, SignalsStopTheFitAndKeepTheBestFunction)
+{
+  const std::string mesh = off("torus.off", torus(1.0, 0.2, 96, 32));
+  const std::string model = dir + "/t.vif", report = dir + "/t.json";
+  // At 2e-5 the fit runs for minutes; its first iterations take a fraction of a second.
+  const std::string args = "fit " + mesh + " -o " + model + " --report " + report + " --tolerance 2e-5";
+  for(const auto& [signal, code] : {std::make_pair("INT", 130), std::make_pair("TERM", 143)}) {
+    SCOPED_TRACE(signal);
+    std::remove(model.c_str());
+    std::remove(report.c_str());
+    EXPECT_EQ(run_and_signal(dir, args, 4, signal), code) << slurp(dir + "/stderr");
+    const std::string json = slurp(report), vif = slurp(model);
+    EXPECT_NE(json.find("\"outcome\": \"interrupted\""), std::string::npos) << json;
+    EXPECT_NE(json.find("\"stop_reason\": \"interrupted\""), std::string::npos) << json;
+    ASSERT_FALSE(vif.empty());
+    EXPECT_EQ(json_value(json, "centers"), vif_value(vif, "centers"));
+    EXPECT_DOUBLE_EQ(json_value(json, "max_error"), vif_value(vif, "tolerance"));
+    EXPECT_GT(json_value(json, "max_error"), 0);
+    EXPECT_NE(slurp(dir + "/stderr").find("interrupted"), std::string::npos);
+  }
+  // A large input: the signal arrives while the oracle is built, before any iteration.
+  const std::string big = off("big.off", torus(1.0, 0.2, 800, 400));
+  std::remove(model.c_str());
+  std::remove(report.c_str());
+  EXPECT_EQ(run_and_signal(dir, "fit " + big + " -o " + model + " --report " + report, 0.3, "INT"), 130)
+      << slurp(dir + "/stderr");
+  EXPECT_FALSE(exists(model));
+  const std::string json = slurp(report);
+  EXPECT_NE(json.find("\"outcome\": \"interrupted\""), std::string::npos) << json;
+  EXPECT_NE(json.find("\"iterations\": [\n  ]"), std::string::npos) << json;
+  EXPECT_NE(slurp(dir + "/stderr").find("before the first iteration"), std::string::npos) << slurp(dir + "/stderr");
 }

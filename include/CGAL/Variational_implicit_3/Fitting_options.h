@@ -11,6 +11,7 @@
 #include <CGAL/Variational_implicit_3/read_triangle_soup.h>
 
 #include <array>
+#include <atomic>
 #include <cstddef>
 #include <functional>
 #include <string>
@@ -60,7 +61,12 @@ struct Fitting_report
   double mean_error = 0;                     ///< the result's mean error, relative to the diagonal
   std::size_t sign_errors = 0;               ///< the result's sign errors
   bool converged = false;                    ///< max_error <= tolerance with no sign errors
-  std::string stop_reason;                   ///< "converged", "max_centers", "max_iterations", "time_budget", "callback", "no_admissible_constraints", "mesh_check_limit", "mesh_check_failed" (the mesher found no surface), "stalled" (no 10% gain in 6 iterations, above 3x the tolerance while the centres doubled, or with the largest error at one spot)
+  /// False when the result encloses no volume: no point just inside the input has f < 0, or its
+  /// mesh check found no surface to mesh — typically every feature of the input lies below the
+  /// tolerance or the offset. `max_error` is then infinite (no distance bounds the input's from an
+  /// empty zero set).
+  bool encloses_volume = true;
+  std::string stop_reason;                   ///< "converged", "max_centers", "max_iterations", "time_budget", "callback", "no_admissible_constraints", "mesh_check_limit", "mesh_check_failed" (the mesher found no surface), "interrupted" (`Fitting_options::cancel_flag()`), "stalled" (no 10% gain in 6 iterations, above 3x the tolerance while the centres doubled, or with the largest error at one spot)
   std::vector<Fitting_error_location> worst;  ///< the result's largest errors (up to 10, apart), worst first
   std::size_t dropped_offsets = 0;           ///< off-surface constraints dropped (could not be placed even after shrinking)
   std::size_t inner_triangles = 0;           ///< input triangles with the inside on both sides (sheets within a self-intersecting or overlapping input), not followed
@@ -141,6 +147,18 @@ public:
   Fitting_options& model_callback(Model_callback c) { model_callback_ = std::move(c); return *this; }
   const Model_callback& model_callback() const { return model_callback_; } ///< see the setter
 
+  /// A flag that another thread, or a signal handler, raises to stop the fit (default none; the
+  /// flag must outlive the fit). It is polled between the phases of every iteration and inside the
+  /// long ones — the measurement's evaluations, the iterative solver's iterations, the mesh check's
+  /// meshing — so the fit stops within about a second of it, with `stop_reason` "interrupted" and
+  /// the best function of the iterations that finished (the figures and, if it was checked, the mesh
+  /// in the report are that function's). A dense factorization (LAPACK) cannot be stopped midway:
+  /// the stop then waits for it to end. Raised before the first iteration finished, the fit has no
+  /// function to return: `make_variational_implicit()` throws `Interrupted_error`, and the report
+  /// says "interrupted" with no iterations.
+  Fitting_options& cancel_flag(const std::atomic<bool>* flag) { cancel_flag_ = flag; return *this; }
+  const std::atomic<bool>* cancel_flag() const { return cancel_flag_; } ///< see the setter
+
   double tolerance() const { return tolerance_; }                ///< see the setter
   std::size_t max_centers() const { return max_centers_; }       ///< see the setter
   std::size_t dense_limit() const { return dense_limit_; }       ///< see the setter
@@ -167,6 +185,7 @@ private:
   Callback callback_;
   Phase_callback phase_callback_;
   Model_callback model_callback_;
+  const std::atomic<bool>* cancel_flag_ = nullptr;
 };
 
 } // namespace Variational_implicit_3

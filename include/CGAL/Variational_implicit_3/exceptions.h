@@ -62,6 +62,17 @@ public:
   explicit Numerical_error(const std::string& message) : Error(message) {}
 };
 
+/// \ingroup PkgVariationalImplicit3Ref
+/// Thrown when a computation is stopped through its cancel flag (`Fitting_options::cancel_flag()`,
+/// `Surface_meshing_options::cancel_flag()`) before it has anything to return: a fit interrupted
+/// before its first iteration finished, a meshing interrupted at any point.
+class Interrupted_error : public Error
+{
+public:
+  /// Builds the exception with its one-line message.
+  explicit Interrupted_error(const std::string& message) : Error(message) {}
+};
+
 } // namespace Variational_implicit_3
 } // namespace CGAL
 

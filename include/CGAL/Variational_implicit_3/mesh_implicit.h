@@ -101,6 +101,7 @@ typedef CGAL::Mesh_complex_3_in_triangulation_3<Implicit_mesh_triangulation_3> I
 /// \tparam Function callable with Epick's `Point_3`, returning a number; negative inside
 /// \throws Invalid_input_error as `mesh_implicit_surface()`, or if the cell criteria would make more
 ///         than 20 million tetrahedra
+/// \throws Interrupted_error once `options.cancel_flag()` is raised
 template <class Function>
 Implicit_c3t3 make_implicit_mesh_3(const Function& f, const std::array<double, 3>& centre, double radius,
                                    const std::vector<std::array<double, 3>>& inner_points,
@@ -128,7 +129,11 @@ Implicit_c3t3 make_implicit_mesh_3(const Function& f, const std::array<double, 3
   const Point_3 c(centre[0], centre[1], centre[2]);
   double big = radius;
   for(const Point_3& q : inner) big = (std::max)(big, std::sqrt(CGAL::squared_distance(q, c)));
-  const std::function<double(const Point_3&)> fn = [f](const Point_3& p) { return double(CGAL::to_double(f(p))); };
+  const std::atomic<bool>* cancel = options.cancel_flag();
+  const std::function<double(const Point_3&)> fn = [f, cancel](const Point_3& p) {
+    internal::throw_if_cancelled(cancel);
+    return double(CGAL::to_double(f(p)));
+  };
   Base base = Base::create_implicit_mesh_domain(fn, K::Sphere_3(c, big * big),
                                                 params::relative_error_bound = 0.01 * distance / big);
 

@@ -10,6 +10,7 @@
 
 #include <CGAL/Variational_implicit_3/exceptions.h>
 #include <CGAL/Variational_implicit_3/internal/Zero_set_surface_3.h>
+#include <CGAL/Variational_implicit_3/internal/cancel_flag.h>
 #include <CGAL/Variational_implicit_function_3.h>
 
 #include <CGAL/Complex_2_in_triangulation_3.h>
@@ -28,6 +29,7 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cmath>
 #include <string>
 #include <utility>
@@ -72,10 +74,18 @@ public:
   double facet_distance() const { return distance_; }///< see the setter
   double max_facets() const { return max_facets_; }  ///< see the setter
 
+  /// A flag that another thread, or a signal handler, raises to stop the meshing (default none; it
+  /// must outlive the call): polled at every evaluation of the function, it makes
+  /// `mesh_implicit_surface()` and the Mesh_3 functions throw `Interrupted_error`, their output
+  /// untouched.
+  Surface_meshing_options& cancel_flag(const std::atomic<bool>* flag) { cancel_flag_ = flag; return *this; }
+  const std::atomic<bool>* cancel_flag() const { return cancel_flag_; } ///< see the setter
+
 private:
   double angle_ = 30, size_ = 0, distance_ = 0, max_facets_ = 2e7;
   double cell_size_ = 0, ratio_ = 3;
   bool optimize_ = false;
+  const std::atomic<bool>* cancel_flag_ = nullptr;
 };
 
 namespace internal {
@@ -112,6 +122,21 @@ typedef CGAL::Delaunay_triangulation_3<
         Time_stamped_base_3<CGAL::Delaunay_triangulation_cell_base_with_circumcenter_3<
             Surface_mesher_traits, CGAL::Surface_mesh_cell_base_3<Surface_mesher_traits>>>>>
     Surface_mesher_triangulation;
+
+// `f` that throws Interrupted_error once `flag` is raised: what the mesher evaluates, so that a
+// meshing stops at its next evaluation (Surface_mesher has no hook of its own).
+template <class Function>
+struct Cancellable_function
+{
+  const Function* f;
+  const std::atomic<bool>* flag;
+  template <class Point_3>
+  auto operator()(const Point_3& p) const
+  {
+    throw_if_cancelled(flag);
+    return (*f)(p);
+  }
+};
 
 // The given inner points where f < 0 indeed (the meshers' seeds); refuses if there is none.
 template <class Point_3, class Function>
@@ -213,17 +238,19 @@ std::vector<std::pair<Point_3, Point_3>> seed_brackets(const Function& f, const 
 /// \throws Invalid_input_error if no inner point has f < 0, the radius is not positive, or the
 ///         criteria would make more than `options.max_facets()` facets (they would not terminate
 ///         in reasonable time)
+/// \throws Interrupted_error once `options.cancel_flag()` is raised (`out` untouched)
 template <class Function, class TriangleMesh>
-void mesh_implicit_surface(const Function& f, const std::array<double, 3>& centre, double radius,
+void mesh_implicit_surface(const Function& user_function, const std::array<double, 3>& centre, double radius,
                            const std::vector<std::array<double, 3>>& inner_points, TriangleMesh& out,
                            const Surface_meshing_options& options = Surface_meshing_options())
 {
+  const internal::Cancellable_function<Function> f{&user_function, options.cancel_flag()};
   typedef internal::Surface_mesher_triangulation Tr;
   typedef CGAL::Complex_2_in_triangulation_3<Tr> C2t3;
   typedef Tr::Geom_traits GT;
   typedef GT::Point_3 Point_3;
   typedef GT::Vector_3 Vector_3;
-  typedef internal::Zero_set_surface_3<GT, Function> Surface;  // Implicit_surface_3, fewer evaluations
+  typedef internal::Zero_set_surface_3<GT, internal::Cancellable_function<Function>> Surface;  // Implicit_surface_3, fewer evaluations
 
   const std::pair<double, double> criteria_sd = internal::checked_facet_criteria(radius, options);
   const double size = criteria_sd.first, distance = criteria_sd.second;

@@ -14,6 +14,7 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cstddef>
 #include <memory>
 #include <vector>
@@ -53,7 +54,15 @@ public:
     return n > dense_limit ? (std::max)(dense, Iterative_cubic_rbf_solver::bytes_for(n)) : dense;
   }
 
-  /// \throws Invalid_input_error, Numerical_error as the dense solver.
+  /// A flag the iterative solver polls at every iteration (a dense factorization cannot be stopped).
+  void set_cancel_flag(const std::atomic<bool>* flag)
+  {
+    cancel_ = flag;
+    if(iterative_) iterative_->set_cancel_flag(flag);
+  }
+
+  /// \throws Invalid_input_error, Numerical_error as the dense solver; Interrupted_error once the
+  /// cancel flag is raised during an iterative solve.
   void solve()
   {
     if(!iterative_ && dense_.size() > dense_limit_) switch_to_iterative();
@@ -86,6 +95,7 @@ private:
     std::vector<std::array<double, 3>> points(dense_.size());
     for(std::size_t i = 0; i < points.size(); ++i) points[i] = {{dense_.x()[i], dense_.y()[i], dense_.z()[i]}};
     iterative_ = std::make_unique<Iterative_cubic_rbf_solver>();
+    iterative_->set_cancel_flag(cancel_);
     iterative_->add_constraints(points, dense_.values());
     iterative_->set_initial_weights(dense_.weights());  // the last solve's: zero for the newer points
     lu_fallback_ = dense_.statistics().lu_fallback;
@@ -96,6 +106,7 @@ private:
   Dense_cubic_rbf_solver dense_;
   std::unique_ptr<Iterative_cubic_rbf_solver> iterative_;
   bool lu_fallback_ = false;
+  const std::atomic<bool>* cancel_ = nullptr;
 };
 
 } // namespace internal

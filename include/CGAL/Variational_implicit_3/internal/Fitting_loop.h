@@ -15,12 +15,14 @@
 #include <CGAL/Variational_implicit_3/internal/Point_hash_grid.h>
 #include <CGAL/Variational_implicit_3/internal/Surface_sampler.h>
 #include <CGAL/Variational_implicit_3/internal/Validation_grid.h>
+#include <CGAL/Variational_implicit_3/internal/cancel_flag.h>
 #include <CGAL/Variational_implicit_3/internal/cubic_kernel_sum.h>
 #include <CGAL/Variational_implicit_3/internal/parallel.h>
 #include <CGAL/Variational_implicit_3/internal/thread_limit.h>
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <functional>
@@ -62,10 +64,11 @@ inline void check_fitting_options(const Fitting_options& o)
   }
 }
 
-/// Meshes a model's zero set for the fit's mesh check: vertices (user coordinates) and triangles.
+/// Meshes a model's zero set for the fit's mesh check: vertices (user coordinates) and triangles;
+/// throws Interrupted_error once the cancel flag (if any) is raised.
 /// make_variational_implicit() passes Surface_mesher here; the loop itself stays free of meshers.
 typedef std::function<void(const Cubic_rbf_model&, std::vector<std::array<double, 3>>&,
-                           std::vector<std::array<std::size_t, 3>>&)>
+                           std::vector<std::array<std::size_t, 3>>&, const std::atomic<bool>* cancel)>
     Zero_set_mesher;
 
 /// The function being fitted, evaluated from the solver's current weights (normalized units).
@@ -104,6 +107,7 @@ public:
     origin_ = {{(b.xmin() + b.xmax()) / 2, (b.ymin() + b.ymax()) / 2, (b.zmin() + b.zmax()) / 2}};
     diagonal_ = CGAL::to_double(oracle.diagonal());
     for(const Point_3& p : oracle.points()) points_.push_back(normalize(p));
+    solver_.set_cancel_flag(options.cancel_flag());
   }
 
   Cubic_rbf_model run()
@@ -134,7 +138,8 @@ public:
 
     Cubic_rbf_model best;
     double best_score = std::numeric_limits<double>::infinity();
-    for(std::size_t it = 1;; ++it) {
+    for(std::size_t it = 1;; ++it) try {
+      poll();
       const auto t_solve = Clock::now();
       phase("solve");
       solver_.add_constraints(pending_points_, pending_values_);
@@ -153,6 +158,7 @@ public:
       const Current_function f{Cubic_centers_view{solver_.x().data(), solver_.y().data(), solver_.z().data(),
                                                   solver_.weights().data(), solver_.size()},
                                solver_.polynomial()};
+      poll();
       phase("measure");
       Measurement m = measure(f);
       // The maximum over one fresh sample fluctuates: a lucky one can pass a function that is not
@@ -214,10 +220,19 @@ public:
       if(m.unchecked) { report_.stop_reason = m.mesher_failed ? "mesh_check_failed" : "mesh_check_limit"; break; }
       if(stalled()) { report_.stop_reason = "stalled"; break; }
       if(solver_.size() >= options_.max_centers()) { report_.stop_reason = "max_centers"; break; }
+      poll();
       if(!select_constraints(m)) { report_.stop_reason = "no_admissible_constraints"; break; }
+    } catch(const Interrupted_error&) {
+      // The iteration under way is dropped; `best` and the report hold the last finished one's.
+      report_.stop_reason = "interrupted";
+      report_.seconds_total = seconds_since(start_);
+      if(best.size() == 0) throw;
+      break;
     }
     check_unconverged(best);
     finish(best);
+    report_.encloses_volume = report_.encloses_volume && !best.inner_points.empty();
+    if(!report_.encloses_volume) report_.max_error = std::numeric_limits<double>::infinity();
     report_.seconds_total = seconds_since(start_);
     return best;
   }
@@ -253,6 +268,9 @@ private:
   {
     return m.max_error <= tol_ && m.sign_errors.empty() && m.barely_signed == 0 && !m.unchecked;
   }
+
+  /// \throws Interrupted_error once the caller's cancel flag is raised.
+  void poll() const { throw_if_cancelled(options_.cancel_flag()); }
 
   void phase(const char* name) const
   {
@@ -406,6 +424,7 @@ private:
     const std::vector<Validation_grid::Crossing> edges = grid_->crossings(at_nodes, 40000);
     std::vector<Vec3> x(edges.size());
     parallel_for_ranges(edges.size(), 64, [&](std::size_t b, std::size_t e) {
+      poll();
       for(std::size_t i = b; i < e; ++i) x[i] = bisect(f, edges[i].a, edges[i].b);
     });
     // Rays from the meshers' seeds, marched in steps of a quarter grid cell: every zero crossing on
@@ -417,6 +436,7 @@ private:
     const std::size_t rays = (std::max)(std::size_t(8), (std::min)(std::size_t(256), 2048 / (std::max)(std::size_t(1), seeds.size())));
     std::vector<std::vector<Vec3>> on_ray(seeds.size() * rays);
     parallel_for_ranges(on_ray.size(), 4, [&](std::size_t b, std::size_t e) {
+      poll();
       for(std::size_t r = b; r < e; ++r) {
         const Vec3& s0 = seeds[r / rays];
         const double phi = M_PI * (3 - std::sqrt(5.0)), z = 1 - 2 * (double(r % rays) + 0.5) / double(rays);
@@ -518,13 +538,16 @@ private:
   void check_unconverged(Cubic_rbf_model& best)
   {
     if(report_.converged || !mesher_ || !options_.mesh_check() || best.size() == 0 ||
-       report_.stop_reason == "time_budget" || report_.stop_reason == "callback")
+       report_.stop_reason == "time_budget" || report_.stop_reason == "callback" || report_.stop_reason == "interrupted")
       return;
     phase("final mesh check");
     Cubic_rbf_model snapshot = best;
     finish(snapshot);
     Measurement m;
-    if(!mesh_and_measure(snapshot, m)) return;
+    if(!mesh_and_measure(snapshot, m)) {  // the function kept has nothing to mesh
+      report_.encloses_volume = false;
+      return;
+    }
     report_.max_error = (std::max)(report_.max_error, m.max_zero_set_error);
     if(best_checked_.score < score_of(report_.max_error, report_.sign_errors)) {
       Checked& c = best_checked_;
@@ -588,7 +611,10 @@ private:
     checked_triangles_.clear();
     const auto t_mesh = Clock::now();
     try {
-      mesher_(model, checked_points_, checked_triangles_);
+      mesher_(model, checked_points_, checked_triangles_, options_.cancel_flag());
+    } catch(const Interrupted_error&) {
+      report_.seconds_mesh_check += seconds_since(t_mesh);
+      throw;
     } catch(const Error&) {  // nothing the mesher could mesh
       checked_points_.clear();
       checked_triangles_.clear();
@@ -664,6 +690,7 @@ private:
 
     const auto t_eval = Clock::now();
     parallel_for_ranges(surface.size(), 64, [&](std::size_t b, std::size_t e) {
+      poll();  // evaluations take seconds at 50k centres: stop within a chunk
       for(std::size_t i = b; i < e; ++i) {
         const Value_and_gradient g = f(surface[i].p);
         const double gn = std::sqrt(g.gx * g.gx + g.gy * g.gy + g.gz * g.gz);
@@ -673,11 +700,13 @@ private:
     });
     std::vector<double> fv(volume.size());
     parallel_for_ranges(volume.size(), 64, [&](std::size_t b, std::size_t e) {
+      poll();
       for(std::size_t i = b; i < e; ++i) fv[i] = f.value(volume[i]);
     });
     const auto& nodes = grid_->nodes();
     std::vector<double> at_nodes(nodes.size());
     parallel_for_ranges(nodes.size(), 64, [&](std::size_t b, std::size_t e) {
+      poll();
       for(std::size_t i = b; i < e; ++i) at_nodes[i] = f.value(nodes[i]);
     });
     report_.seconds_evaluate += seconds_since(t_eval);

@@ -34,6 +34,7 @@
 #include <CGAL/Variational_implicit_3/internal/cubic_kernel_sum.h>
 #include <CGAL/Variational_implicit_3/internal/median_split.h>
 #include <CGAL/Variational_implicit_3/internal/Packed_symmetric_matrix.h>
+#include <CGAL/Variational_implicit_3/internal/cancel_flag.h>
 #include <CGAL/Variational_implicit_3/internal/parallel.h>
 #include <CGAL/Variational_implicit_3/internal/symmetric_cubic_product.h>
 #include <CGAL/Variational_implicit_3/internal/thread_limit.h>
@@ -171,6 +172,8 @@ public:
   const std::array<double, 4>& polynomial() const { return polynomial_; }
   const Statistics& statistics() const { return stats_; }
   const Parameters& parameters() const { return param_; }
+  /// A flag polled at every iteration: once raised, solve() throws Interrupted_error (weights as before).
+  void set_cancel_flag(const std::atomic<bool>* flag) { cancel_ = flag; }
   const std::vector<double>& x() const { return x_; }
   const std::vector<double>& y() const { return y_; }
   const std::vector<double>& z() const { return z_; }
@@ -622,6 +625,7 @@ private:
       double rz = r.dot(z), inner = res, best = res;
       std::size_t since_best = 0;
       while(it < param_.max_iterations && inner > target && since_best < 25) {
+        throw_if_cancelled(cancel_);
         ++it;
         multiply(p, q);
         const double pq = p.dot(q);
@@ -686,6 +690,7 @@ private:
   }
 
   Parameters param_;
+  const std::atomic<bool>* cancel_ = nullptr;
   std::vector<double> x_, y_, z_, h_;
   std::vector<Vec3> centroid_;
   Tree tree_;
