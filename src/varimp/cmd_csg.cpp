@@ -20,6 +20,7 @@ int run(const std::vector<std::string>& args)
   const varimp::Arguments a(args, valued, {});
   a.expect_positional(3, "an operation (union, intersection, difference, blend or morph) and two MODEL.vif files");
   if(!a.has("-o")) throw varimp::Usage_error("the output mesh needs -o OUT_MESH");
+  varimp::check_mesh_path(a.text("-o"), "the mesh");
   const std::string op = a.positional()[0];
   VI::Csg_operation operation;
   if(op == "union") operation = VI::Csg_operation::union_;

@@ -251,6 +251,7 @@ int run(const std::vector<std::string>& args)
     o.model_callback([&](const VI::Fitting_iteration& it, const VI::Cubic_rbf_model& m) { frames.emplace_back(it, m); });
 
   const VI::Triangle_soup<K> soup = VI::read_triangle_soup<K>(a.positional()[0]);
+  VI::internal::check_fitting_options(o, soup.triangles.size());  // before the oracle takes the memory
   const auto t_oracle = std::chrono::steady_clock::now();
   const VI::Mesh_oracle_3<VI::Triangle_soup<K>, K> oracle(soup, o.oracle_options());
   const double oracle_build = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_oracle).count();

@@ -22,6 +22,7 @@ int run(const std::vector<std::string>& args)
   const varimp::Arguments a(args, {{"-o", 1}, {"--threads", 1}}, {"--quiet"});
   a.expect_positional(1, "one POINTS.xyzv file");
   if(!a.has("-o")) throw varimp::Usage_error("the output model needs -o MODEL.vif");
+  varimp::check_output_path(a.text("-o"), "the model");
   const VI::internal::Thread_limit limit(int(a.integer("--threads", 0)));
   std::vector<K::Point_3> points;
   std::vector<double> values;

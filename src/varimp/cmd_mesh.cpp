@@ -28,6 +28,8 @@ int run(const std::vector<std::string>& args)
   const std::string volume = a.text("--volume");
   if(a.has("--volume") && (volume.size() < 5 || volume.substr(volume.size() - 5) != ".mesh"))
     throw varimp::Usage_error("--volume writes a Medit file: give it a name ending in .mesh");
+  varimp::check_mesh_path(a.text("-o"), "the mesh");
+  if(a.has("--volume")) varimp::check_output_path(volume, "the volume mesh");
   const VI::internal::Thread_limit limit(int(a.integer("--threads", 0)));
   // Meshing asks millions of values: the far field pays for itself from the first call.
   const CGAL::Variational_implicit_function_3<varimp::Kernel> f(VI::read_VIF<varimp::Kernel>(a.positional()[0]).model(),

@@ -4,6 +4,7 @@
 // or of a mesh.
 #include "cli.h"
 #include "command.h"
+#include "output_file.h"
 #include "render_model.h"
 
 #include <CGAL/Variational_implicit_3/IO.h>
@@ -23,6 +24,7 @@ int run(const std::vector<std::string>& args)
   a.expect_positional(1, "one MODEL.vif or MESH file");
   if(!a.has("-o")) throw varimp::Usage_error("the picture needs -o PICTURE.png");
   if(!ends_with(a.text("-o"), ".png")) throw varimp::Usage_error("the picture is written as PNG: give -o a name ending in .png");
+  varimp::check_output_path(a.text("-o"), "the picture");
   const long w = a.integer("--size", 512, 0), h = a.integer("--size", 512, 1);
   if(w < 8 || h < 8 || w > 8192 || h > 8192) throw varimp::Usage_error("--size takes a width and a height in [8, 8192]");
   const double facet = a.real("--facet-size", 0.012);

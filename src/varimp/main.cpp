@@ -17,7 +17,15 @@ void print_help(std::ostream& os)
         "Usage:\n";
   for(const auto& [name, command] : varimp::commands()) os << command.synopsis << "\n";
   os << "\nRelative distances (tolerance, offset, facet sizes) are fractions of the input's bounding-box "
-        "diagonal.\nMesh files: OFF, OBJ, PLY, STL.\n";
+        "diagonal.\nMesh files: OFF, OBJ, PLY, STL. Every output is checked before the work starts.\n\n"
+        "Exit codes:\n"
+        "  0    done (a fit that stopped short of its tolerance but made a usable surface included)\n"
+        "  1    bad input, unreadable or unwritable file, out of memory: one line on stderr says which\n"
+        "  2    usage error\n"
+        "  3    fit --require-convergence: the fit did not converge (its best model is written)\n"
+        "  4    fit: the result encloses no volume (the model and report are written; the message says what to try)\n"
+        "  130  fit interrupted by SIGINT, 143 by SIGTERM: the best function so far, its report and mesh are written\n"
+        "       (a second signal ends it at once)\n";
 }
 
 } // namespace

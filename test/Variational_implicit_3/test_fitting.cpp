@@ -494,6 +494,17 @@ TEST(FittingBadInput, OptionsOutOfRange)
   } catch(const VI::Resource_error& e) {
     EXPECT_NE(std::string(e.what()).find("GB"), std::string::npos) << e.what();
   }
+  // An input too large for the machine is refused with the estimate, before its oracle is built.
+  const double memory = VI::internal::physical_memory_bytes();
+  ASSERT_GT(memory, 0);
+  try {
+    VI::internal::check_fitting_options(VI::Fitting_options(), std::size_t(memory / 700));
+    FAIL() << "an input the memory cannot hold was accepted";
+  } catch(const VI::Resource_error& e) {
+    EXPECT_NE(std::string(e.what()).find("faces"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("simplify the mesh"), std::string::npos) << e.what();
+  }
+  EXPECT_NO_THROW(VI::internal::check_fitting_options(VI::Fitting_options(), std::size_t(memory / 7200)));
 }
 
 // A real scanned mesh: spot (CC0), closed, genus 0.
