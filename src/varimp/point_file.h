@@ -12,18 +12,17 @@
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <istream>
 #include <sstream>
 #include <string>
 #include <vector>
 
 namespace varimp {
 
-/// Rows of `columns` finite numbers each.
-inline std::vector<std::vector<double>> read_rows(const std::string& path, std::size_t columns)
+/// Rows of `columns` finite numbers each, read from `in`; `name` (the file's) is used in errors.
+inline std::vector<std::vector<double>> read_rows(std::istream& in, const std::string& name, std::size_t columns)
 {
   using CGAL::Variational_implicit_3::IO_error;
-  std::ifstream in(path);
-  if(!in) throw IO_error("cannot open '" + path + "'");
   std::vector<std::vector<double>> rows;
   std::string line;
   for(std::size_t number = 1; std::getline(in, line); ++number) {
@@ -35,17 +34,25 @@ inline std::vector<std::vector<double>> read_rows(const std::string& path, std::
       char* end = nullptr;
       const double v = std::strtod(f.c_str(), &end);
       if(*end != '\0' || end == f.c_str())
-        throw IO_error(path + ":" + std::to_string(number) + ": '" + f + "' is not a number");
-      if(!std::isfinite(v)) throw IO_error(path + ":" + std::to_string(number) + ": '" + f + "' is not finite");
+        throw IO_error(name + ":" + std::to_string(number) + ": '" + f + "' is not a number");
+      if(!std::isfinite(v)) throw IO_error(name + ":" + std::to_string(number) + ": '" + f + "' is not finite");
       row.push_back(v);
     }
     if(row.size() != columns)
-      throw IO_error(path + ":" + std::to_string(number) + ": expected " + std::to_string(columns) +
+      throw IO_error(name + ":" + std::to_string(number) + ": expected " + std::to_string(columns) +
                      " numbers, found " + std::to_string(row.size()));
     rows.push_back(std::move(row));
   }
-  if(in.bad()) throw IO_error("cannot read '" + path + "'");
+  if(in.bad()) throw IO_error("cannot read '" + name + "'");
   return rows;
+}
+
+/// Rows of `columns` finite numbers each, from the file `path`.
+inline std::vector<std::vector<double>> read_rows(const std::string& path, std::size_t columns)
+{
+  std::ifstream in(path);
+  if(!in) throw CGAL::Variational_implicit_3::IO_error("cannot open '" + path + "'");
+  return read_rows(in, path, columns);
 }
 
 /// Points of an .xyz file.
