@@ -135,3 +135,16 @@ TEST_F(VifBadInput, TrailingContent)
 {
   EXPECT_NE(read_error(text + "1 2 3 4\n").find("unexpected content"), std::string::npos);
 }
+
+// Found by fuzz_model: the centre count was reserved as given, so a count no file could hold threw
+// std::bad_alloc / std::length_error (an undocumented exception) instead of the truncation error.
+TEST_F(VifBadInput, CountBeyondTheFileIsTruncationNotBadAlloc)
+{
+  const std::size_t at = text.find("\ncenters ") + 1, end = text.find('\n', at);
+  ASSERT_NE(at, std::string::npos + 1);
+  for(const char* count : {"centers 18446744073709551615", "centers 2000000000000"}) {
+    std::string e;
+    EXPECT_NO_THROW(e = read_error(text.substr(0, at) + count + text.substr(end))) << count;
+    EXPECT_NE(e.find("truncated"), std::string::npos) << e;
+  }
+}

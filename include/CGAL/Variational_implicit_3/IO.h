@@ -21,6 +21,7 @@
 #include <CGAL/Variational_implicit_3/internal/interpolate_constraints.h>
 #include <CGAL/Variational_implicit_function_3.h>
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <fstream>
@@ -196,10 +197,13 @@ inline Cubic_rbf_model read_VIF(std::istream& is, const std::string& name = "<st
     m.inner_points.push_back({{p[0], p[1], p[2]}});
   }
   const std::size_t n = r.count_line("centers");
-  m.cx.reserve(n);
-  m.cy.reserve(n);
-  m.cz.reserve(n);
-  m.weights.reserve(n);
+  // The count is the file's word, not its size: reserve no more than a large model's centres, so
+  // that a count beyond the lines that follow ends in the truncation error, not in std::bad_alloc.
+  const std::size_t reserved = (std::min)(n, std::size_t(1) << 20);
+  m.cx.reserve(reserved);
+  m.cy.reserve(reserved);
+  m.cz.reserve(reserved);
+  m.weights.reserve(reserved);
   for(std::size_t i = 0; i < n; ++i) {
     const auto c = r.numbers_line(4, "centre " + std::to_string(i + 1) + " of " + std::to_string(n) + ": x y z w");
     m.cx.push_back(c[0]);
