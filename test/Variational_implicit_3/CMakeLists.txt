@@ -23,7 +23,7 @@ varimp_test_suite(test_interpolant unit
 
 # area: the mesh oracle (reading, distances, winding numbers)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test_oracle.cpp)
-  varimp_test_suite(test_oracle unit test_oracle.cpp)
+  varimp_test_suite(test_oracle unit test_oracle.cpp test_mesh_file_errors.cpp)
 endif()
 
 # area: the fitting loop

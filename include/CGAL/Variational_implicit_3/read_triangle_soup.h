@@ -10,6 +10,7 @@
 
 #include <CGAL/Variational_implicit_3/exceptions.h>
 #include <CGAL/Variational_implicit_3/internal/Soup_topology.h>
+#include <CGAL/Variational_implicit_3/internal/mesh_file_checks.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/IO/polygon_soup_io.h>
@@ -19,6 +20,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <fstream>
 #include <iterator>
 #include <sstream>
@@ -317,12 +319,16 @@ Triangle_soup<Gt> clean_triangle_soup(const PointRange& points, const PolygonRan
 template <class Gt = CGAL::Exact_predicates_inexact_constructions_kernel>
 Triangle_soup<Gt> read_triangle_soup(const std::string& filename)
 {
+  std::uintmax_t size = 0;
   {
     std::ifstream probe(filename, std::ios::binary);
     if(!probe) throw IO_error("cannot open mesh file '" + filename + "'");
     probe.seekg(0, std::ios::end);
     if(probe.tellg() <= 0) throw IO_error("mesh file '" + filename + "' is empty");
+    size = static_cast<std::uintmax_t>(probe.tellg());
   }
+  // What CGAL 5.5's readers would trust and should not (internal/mesh_file_checks.h)
+  if(internal::file_extension(filename) == "off") internal::check_OFF_counts(filename, size);
   std::vector<typename Gt::Point_3> points;
   std::vector<std::vector<std::size_t>> polygons;
   bool ok = false;
@@ -332,6 +338,9 @@ Triangle_soup<Gt> read_triangle_soup(const std::string& filename)
     throw IO_error("cannot read mesh file '" + filename + "': " + e.what());
   }
   if(!ok) {
+    // CGAL's readers stop at a non-finite coordinate without saying where: find its line
+    const std::string where = internal::find_non_finite_coordinate(filename);
+    if(!where.empty()) throw IO_error("cannot read mesh file '" + filename + "': " + where);
     if(points.empty() && polygons.empty())
       throw IO_error("cannot read mesh file '" + filename + "' (unknown format or malformed content; "
                      "OFF, OBJ, PLY and STL are read)");
