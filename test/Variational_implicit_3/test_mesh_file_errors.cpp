@@ -49,9 +49,14 @@ TEST(HostileMeshFiles, OffHeaderCountBeyondTheFileNamesCountAndSize)
   EXPECT_NE(e.find("2000000000 faces"), std::string::npos) << e;
   EXPECT_NE(e.find("5 lines (" + std::to_string(text.size()) + " bytes)"), std::string::npos) << e;
   EXPECT_NE(e.find("huge_count.off"), std::string::npos) << e;
-  // vertices too, and a count beyond any 64-bit integer
+  // vertices too, and a count beyond CGAL's int
   EXPECT_NE(io_error("huge_vertices.off", "OFF\n2000000000 1 0\n0 0 0\n").find("2000000000 vertices"), std::string::npos);
-  EXPECT_NE(io_error("huge_digits.off", "OFF\n3 99999999999999999999999 0\n0 0 0\n").find("faces"), std::string::npos);
+  EXPECT_NE(io_error("huge_digits.off", "OFF\n3 99999999999 0\n0 0 0\n").find("99999999999 faces"), std::string::npos);
+  // found by fuzz_mesh: CGAL ends the keyword at any byte that is not alphanumeric
+  const std::string e2 = io_error("keyword_end.off", std::string("OFF\xdd" "4 2000000000 0\n0 0 0\n1 0 0\n0 1 S0\n"));
+  EXPECT_NE(e2.find("2000000000 faces"), std::string::npos) << e2;
+  // a negative count in a binary header or after an n-dimensional one: CGAL reads it as a huge size
+  EXPECT_NE(io_error("negative.off", "nOFF\n3 -5 1 0\n").find("negative"), std::string::npos);
 }
 
 TEST(HostileMeshFiles, BinaryOffHeaderCountBeyondTheFile)

@@ -37,53 +37,6 @@ inline std::string file_extension(const std::string& filename)
   return e;
 }
 
-// Whitespace-separated tokens of an OFF file, skipping '#' comments, with the line of each.
-class Off_tokens
-{
-public:
-  explicit Off_tokens(std::istream& in) : in_(in) {}
-
-  // The next token, or "" at the end of the file.
-  std::string next()
-  {
-    std::string t;
-    for(int c; (c = in_.get()) != EOF;) {
-      if(c == '#' && t.empty()) {
-        while((c = in_.get()) != EOF && c != '\n') {}
-        if(c == '\n') ++line_;
-        continue;
-      }
-      if(std::isspace(c)) {
-        if(c == '\n') { if(!t.empty()) { in_.unget(); break; } ++line_; }
-        if(!t.empty()) break;
-        continue;
-      }
-      t.push_back(static_cast<char>(c));
-    }
-    return t;
-  }
-  std::size_t line() const { return line_; }  // 1-based line of the last token read
-  // Skips to the start of the next line (the binary OFF counts follow the keyword's line).
-  void skip_line()
-  {
-    for(int c; (c = in_.get()) != EOF;)
-      if(c == '\n') { ++line_; return; }
-  }
-  std::istream& stream() { return in_; }
-
-private:
-  std::istream& in_;
-  std::size_t line_ = 1;
-};
-
-// A whole-token non-negative decimal integer (saturated at LLONG_MAX); false if the token is not one.
-inline bool parse_count(const std::string& t, long long& v)
-{
-  if(t.empty() || t.find_first_not_of("0123456789") != std::string::npos) return false;
-  v = t.size() > 18 ? LLONG_MAX : std::stoll(t);
-  return true;
-}
-
 inline std::size_t count_lines(const std::string& filename)
 {
   std::ifstream in(filename, std::ios::binary);
@@ -93,60 +46,100 @@ inline std::size_t count_lines(const std::string& filename)
   return lines + (last != '\n' ? 1 : 0);
 }
 
-// Throws IO_error if the OFF header of `filename` (of `file_size` bytes) announces more vertices or
-// faces than the file can hold: an ASCII vertex takes at least 6 bytes ("0 0 0\n"), a face 2 ("0\n");
-// a binary one 12 (three floats) and 4 (its size). Leaves anything else (not OFF, malformed header)
-// to CGAL's reader, which says it cannot read the file.
+// The counts of an OFF header, read as CGAL 5.5's File_header_OFF reads them (same grammar, same
+// stream operations), but in long long, so that counts CGAL would mishandle are seen as they are.
+struct Off_header_counts
+{
+  bool binary = false;
+  long long vertices = 0, faces = 0;
+  std::uintmax_t end = 0;  // offset of the first byte after the counts
+};
+
+// as CGAL's skip_comment_OFF: whitespace and '#' comment lines
+inline void skip_OFF_comments(std::istream& in)
+{
+  char c;
+  while((in >> c) && c == '#')
+    while(in.get(c) && c != '\n') {}
+  if(in) in.putback(c);
+}
+
+// False if CGAL would refuse the header anyway (then its reader says so).
+inline bool read_OFF_header_counts(std::istream& in, Off_header_counts& h)
+{
+  char c;
+  while((in >> c) && c == '#')
+    while(in.get(c) && c != '\n') {}
+  if(!in) return false;
+  std::string keyword(1, c);
+  while(keyword.size() < 41 && in.get(c) && std::isalnum(static_cast<unsigned char>(c))) keyword.push_back(c);
+  if(!in) return false;
+  std::size_t j = 0;
+  if(keyword.compare(0, 2, "ST") == 0) j += 2;
+  if(j < keyword.size() && keyword[j] == 'C') ++j;
+  if(j < keyword.size() && keyword[j] == 'N') ++j;
+  if(j < keyword.size() && keyword[j] == '4') ++j;
+  const bool n_dimensional = j < keyword.size() && keyword[j] == 'n';
+  if(n_dimensional) ++j;
+  const bool off = keyword.compare(j, std::string::npos, "OFF") == 0;
+  if(!off && keyword.compare(j, std::string::npos, "SKEL") != 0) return false;
+  skip_OFF_comments(in);
+  if(!in.get(c)) return false;
+  long long e = 0;
+  if(std::isdigit(static_cast<unsigned char>(c))) {
+    in.putback(c);
+    long long dimension = 0;
+    if(n_dimensional && !(in >> dimension)) return false;
+    if(!(in >> h.vertices >> h.faces) || (off && !(in >> e))) return false;
+  } else {
+    std::string word(1, c);
+    while(word.size() < 41 && in.get(c) && std::isalnum(static_cast<unsigned char>(c))) word.push_back(c);
+    if(word != "BINARY") return false;
+    if(c != '\n')
+      while(in.get(c) && c != '\n') {}
+    h.binary = true;
+    auto int32 = [&](long long& v) {
+      unsigned char b[4];
+      if(!in.read(reinterpret_cast<char*>(b), 4)) return false;
+      v = static_cast<std::int32_t>((std::uint32_t(b[0]) << 24) | (std::uint32_t(b[1]) << 16) |
+                                    (std::uint32_t(b[2]) << 8) | std::uint32_t(b[3]));
+      return true;
+    };
+    long long dimension = 0;
+    if((n_dimensional && !int32(dimension)) || !int32(h.vertices) || !int32(h.faces) || (off && !int32(e))) return false;
+  }
+  const std::streamoff end = in.tellg();
+  if(end < 0) return false;
+  h.end = static_cast<std::uintmax_t>(end);
+  return true;
+}
+
+// Throws IO_error if the OFF header of `filename` (of `file_size` bytes) announces counts CGAL's
+// reader would act on wrongly: negative, more vertices or faces than the file can hold (an ASCII
+// vertex takes at least 6 bytes, "0 0 0\n", a face 2, "0\n"; a binary one 12, three floats, and 4,
+// its size), or more than CGAL's int arithmetic on them allows. Leaves any other header (not OFF,
+// malformed) to CGAL's reader, which says it cannot read the file.
 inline void check_OFF_counts(const std::string& filename, std::uintmax_t file_size)
 {
   std::ifstream in(filename, std::ios::binary);
-  Off_tokens tokens(in);
-  const std::string keyword = tokens.next();
-  // [ST][C][N][4][n]OFF; 'n' adds a dimension before the counts
-  if(keyword.size() < 3 || keyword.compare(keyword.size() - 3, 3, "OFF") != 0) return;
-  const bool n_dimensional = keyword.find('n') != std::string::npos;
-  long long vertices = 0, faces = 0;
-  bool binary = false;
-  std::streamoff counts_end = 0;
-  {
-    const std::streampos after_keyword = in.tellg();
-    const std::size_t keyword_line = tokens.line();
-    const std::string t = tokens.next();
-    if(t == "BINARY" && tokens.line() == keyword_line) {
-      binary = true;
-      tokens.skip_line();
-      auto int32 = [&](long long& v) {
-        unsigned char b[4];
-        if(!in.read(reinterpret_cast<char*>(b), 4)) return false;
-        v = static_cast<std::int32_t>((std::uint32_t(b[0]) << 24) | (std::uint32_t(b[1]) << 16) |
-                                      (std::uint32_t(b[2]) << 8) | std::uint32_t(b[3]));
-        return true;
-      };
-      long long dim = 0;
-      if((n_dimensional && !int32(dim)) || !int32(vertices) || !int32(faces)) return;
-    } else {
-      in.clear();
-      in.seekg(after_keyword);
-      long long dim = 0;
-      if(n_dimensional && !parse_count(tokens.next(), dim)) return;
-      if(!parse_count(tokens.next(), vertices) || !parse_count(tokens.next(), faces)) return;
-    }
-    counts_end = in.tellg();
-    if(counts_end < 0) return;
-  }
-  if(vertices < 0 || faces < 0) return;  // CGAL refuses these itself
-  const long long per_vertex = binary ? 12 : 6, per_face = binary ? 4 : 2;
-  const std::uintmax_t room = file_size > std::uintmax_t(counts_end) ? file_size - std::uintmax_t(counts_end) : 0;
-  // long double: the products of two 63-bit counts stay exact enough for a comparison
-  const long double need = static_cast<long double>(vertices) * per_vertex + static_cast<long double>(faces) * per_face;
-  const bool beyond_int = vertices + faces > INT_MAX / 3;  // CGAL counts in int (times 2.1 for halfedges)
-  if(need <= static_cast<long double>(room) && !beyond_int) return;
+  Off_header_counts h;
+  if(!read_OFF_header_counts(in, h)) return;
+  const long long per_vertex = h.binary ? 12 : 6, per_face = h.binary ? 4 : 2;
+  const std::uintmax_t room = file_size > h.end ? file_size - h.end : 0;
+  const long double need = static_cast<long double>(h.vertices) * per_vertex + static_cast<long double>(h.faces) * per_face;
+  const bool negative = h.vertices < 0 || h.faces < 0;
+  // CGAL estimates the halfedges as int((vertices + faces + 10) * 2.1)
+  const bool beyond_int = static_cast<long double>(h.vertices) + h.faces > INT_MAX / 3;
+  if(!negative && need <= static_cast<long double>(room) && !beyond_int) return;
   std::ostringstream s;
-  s << "mesh file '" << filename << "': the OFF header announces " << vertices << " vertices and " << faces
-    << " faces, but the file has " << count_lines(filename) << " lines (" << file_size << " bytes)";
-  if(need > static_cast<long double>(room))
-    s << ", too few for them (a" << (binary ? " binary" : "n ASCII") << " vertex takes at least " << per_vertex
-      << " bytes, a face " << per_face << "): a wrong header or a truncated file";
+  s << "mesh file '" << filename << "': the OFF header announces " << h.vertices << " vertices and " << h.faces
+    << " faces";
+  if(negative)
+    s << ": a count cannot be negative";
+  else if(need > static_cast<long double>(room))
+    s << ", but the file has " << count_lines(filename) << " lines (" << file_size << " bytes), too few for them (a"
+      << (h.binary ? " binary" : "n ASCII") << " vertex takes at least " << per_vertex << " bytes, a face " << per_face
+      << "): a wrong header or a truncated file";
   else
     s << "; CGAL's OFF reader handles at most " << INT_MAX / 3 << " vertices and faces together";
   throw IO_error(s.str());
@@ -178,21 +171,20 @@ inline std::string find_non_finite_coordinate(const std::string& filename)
     return std::string();
   }
   if(ext != "off") return std::string();
-  Off_tokens tokens(in);
-  const std::string keyword = tokens.next();
-  if(keyword.size() < 3 || keyword.compare(keyword.size() - 3, 3, "OFF") != 0) return std::string();
-  const bool n_dimensional = keyword.find('n') != std::string::npos;
-  long long dim = 3, vertices = 0, faces = 0, edges = 0;
-  std::string t = tokens.next();
-  if(t == "BINARY") return std::string();
-  if(n_dimensional) { if(!parse_count(t, dim)) return std::string(); t = tokens.next(); }
-  if(!parse_count(t, vertices) || !parse_count(tokens.next(), faces) || !parse_count(tokens.next(), edges))
-    return std::string();
+  Off_header_counts h;
+  if(!read_OFF_header_counts(in, h) || h.binary) return std::string();
+  long long vertices = h.vertices;
+  // the line the counts end on
+  std::size_t counts_line = 1;
+  {
+    std::ifstream again(filename, std::ios::binary);
+    for(std::uintmax_t i = 0; i < h.end; ++i) counts_line += again.get() == '\n' ? 1 : 0;
+  }
   // The vertex lines follow, one a vertex (coordinates, then optional normal, colour, texture
   // coordinates), blank and comment lines aside; the first getline ends the counts' line.
   std::string line;
   std::getline(in, line);
-  for(std::size_t number = tokens.line(); vertices > 0 && std::getline(in, line);) {
+  for(std::size_t number = counts_line; vertices > 0 && std::getline(in, line);) {
     ++number;
     std::istringstream fields(line.substr(0, line.find('#')));
     bool any = false;
