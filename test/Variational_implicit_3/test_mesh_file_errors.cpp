@@ -10,8 +10,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <fstream>
 #include <string>
+#include <vector>
 
 namespace {
 
@@ -37,6 +39,32 @@ std::string io_error(const std::string& name, const std::string& bytes)
 }
 
 const char* const tetrahedron_faces = "3 0 2 1\n3 0 1 3\n3 1 2 3\n3 0 3 2\n";
+
+// A binary PLY tetrahedron: vertices as doubles, faces as a uchar-sized list of `index_type`, with
+// the bytes in the given order; `extra_header` goes before end_header.
+std::string binary_ply_tetrahedron(bool big_endian, const std::string& extra_header = "",
+                                   std::uint32_t first_list_size = 3)
+{
+  std::string s = std::string("ply\nformat ") + (big_endian ? "binary_big_endian" : "binary_little_endian") +
+                  " 1.0\nelement vertex 4\nproperty double x\nproperty double y\nproperty double z\n"
+                  "element face 4\nproperty list uint int vertex_indices\n" + extra_header + "end_header\n";
+  auto put = [&](const void* p, std::size_t n) {
+    const unsigned char* b = static_cast<const unsigned char*>(p);
+    const std::uint16_t probe = 1;
+    const bool swap = big_endian == (*reinterpret_cast<const unsigned char*>(&probe) == 1);
+    for(std::size_t k = 0; k < n; ++k) s.push_back(static_cast<char>(b[swap ? n - 1 - k : k]));
+  };
+  const double v[4][3] = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  for(const auto& p : v)
+    for(double c : p) put(&c, 8);
+  const std::int32_t f[4][3] = {{0, 2, 1}, {0, 1, 3}, {1, 2, 3}, {0, 3, 2}};
+  for(int i = 0; i < 4; ++i) {
+    const std::uint32_t n = i == 0 ? first_list_size : 3;
+    put(&n, 4);
+    for(std::int32_t k : f[i]) put(&k, 4);
+  }
+  return s;
+}
 
 } // namespace
 
@@ -95,4 +123,65 @@ TEST(HostileMeshFiles, NonFiniteCoordinateInObjNamesTheLine)
                                                   "\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 2 3 4\nf 1 4 3\n");
     EXPECT_NE(e.find("line 4: non-finite coordinate '" + std::string(bad) + "'"), std::string::npos) << e;
   }
+}
+
+// PLY is read by the package (internal/read_PLY_soup.h): CGAL 5.5's reader trusts the file.
+TEST(HostileMeshFiles, PlyReadsAsciiAndBothBinaryByteOrders)
+{
+  const std::string ascii = "ply\nformat ascii 1.0\ncomment a tetrahedron\nelement vertex 4\nproperty float x\n"
+                            "property float y\nproperty float z\nproperty uchar red\nelement face 4\n"
+                            "property list uchar int vertex_indices\nend_header\n0 0 0 1\n1 0 0 2\n0 1 0 3\n0 0 1 4\n" +
+                            std::string(tetrahedron_faces);
+  for(const std::string& text : {ascii, binary_ply_tetrahedron(false), binary_ply_tetrahedron(true)}) {
+    const auto soup = VI::read_triangle_soup<K>(write_file("tetrahedron.ply", text));
+    EXPECT_EQ(soup.facts.faces, 4u);
+    EXPECT_TRUE(soup.facts.closed);
+    EXPECT_EQ(soup.facts.orientation, VI::Mesh_orientation::outward);
+    EXPECT_NEAR(soup.facts.signed_volume, 1.0 / 6, 1e-12);
+  }
+}
+
+// Found by fuzz_mesh: a property line before any element line made CGAL's reader call back() on an
+// empty vector (undefined behaviour). The fuzzer's input, byte for byte.
+TEST(HostileMeshFiles, PlyPropertyBeforeAnyElement)
+{
+  const char bytes[] =
+      "ply\n"
+      "format binary_little_endian 1.0\n"
+      "eleme etvnrtex 4\n"
+      "property double x\n"
+      "property\240double y\n"
+      "property double z\n"
+      "element face 4\n"
+      "property list uchar int vertex_indices\n"
+      "end_he\000\000\003\000\000\000\000\001\000\000\000\003\000\000\000\003\001\000\000\000\000\000"
+      "\000\000\000\000\000\000\000\000\000\000\000\000\000\000\000\000\000\000\000\000\000\000\000"
+      "\000\000\000\000\000\000\000\000\000\000\000\000\000\000\000\000\000\000\002\000\000\000\003"
+      "\000\000\000\003\000\000\000\000\003\000\000\000\002\000\000\000";
+  const std::string e = io_error("property_first.ply", std::string(bytes, sizeof bytes - 1));
+  EXPECT_NE(e.find("line 4: a property before any element"), std::string::npos) << e;
+}
+
+TEST(HostileMeshFiles, PlyCountsAndListSizesAreBoundedByTheFile)
+{
+  // an element without properties is skipped whatever its count (CGAL looped over 2^64 - 1 items)
+  const auto soup = VI::read_triangle_soup<K>(
+      write_file("empty_element.ply", binary_ply_tetrahedron(false, "element nothing 18446744073709551615\n")));
+  EXPECT_EQ(soup.facts.faces, 4u);
+  // a list size beyond the file (CGAL resized to it first: 16 GB)
+  std::string e = io_error("huge_list.ply", binary_ply_tetrahedron(false, "", 0xffffffffu));
+  EXPECT_NE(e.find("element 'face' item 0 of 4: a list of 4294967295 entries"), std::string::npos) << e;
+  // an element count beyond the file: the truncation names the item
+  std::string text = binary_ply_tetrahedron(true);
+  text.replace(text.find("element face 4"), 14, "element face 2000000000");
+  e = io_error("huge_count.ply", text);
+  EXPECT_NE(e.find("element 'face' item 4 of 2000000000: the file ends here"), std::string::npos) << e;
+  // a list whose size is a float: undefined behaviour in CGAL's cast of it to a size
+  text = binary_ply_tetrahedron(false);
+  text.replace(text.find("list uint int"), 13, "list float int");
+  e = io_error("float_size.ply", text);
+  EXPECT_NE(e.find("line 8: the size type of a list must be an integer type, not 'float'"), std::string::npos) << e;
+  EXPECT_NE(io_error("no_end.ply", "ply\nformat ascii 1.0\nelement vertex 3\n").find("end_header"), std::string::npos);
+  EXPECT_NE(io_error("negative.ply", "ply\nformat ascii 1.0\nelement vertex -1\nend_header\n").find("line 3"),
+            std::string::npos);
 }

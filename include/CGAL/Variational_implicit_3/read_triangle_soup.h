@@ -11,6 +11,7 @@
 #include <CGAL/Variational_implicit_3/exceptions.h>
 #include <CGAL/Variational_implicit_3/internal/Soup_topology.h>
 #include <CGAL/Variational_implicit_3/internal/mesh_file_checks.h>
+#include <CGAL/Variational_implicit_3/internal/read_PLY_soup.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/IO/polygon_soup_io.h>
@@ -311,7 +312,8 @@ Triangle_soup<Gt> clean_triangle_soup(const PointRange& points, const PolygonRan
 }
 
 /// \ingroup PkgVariationalImplicit3Ref
-/// Reads a mesh file (OFF, OBJ, PLY, STL, by extension, through `CGAL::IO::read_polygon_soup`) into a
+/// Reads a mesh file (OFF, OBJ, PLY, STL, by extension; OFF, OBJ and STL through
+/// `CGAL::IO::read_polygon_soup`, PLY by the package's own reader of vertices and faces) into a
 /// cleaned triangle soup; see `clean_triangle_soup()`. Works whether or not the file is a valid polygon
 /// mesh (non-manifold, unwelded, inconsistently oriented files are fine).
 /// \throws IO_error if the file cannot be opened, its format is unknown, or its content is malformed
@@ -327,8 +329,20 @@ Triangle_soup<Gt> read_triangle_soup(const std::string& filename)
     if(probe.tellg() <= 0) throw IO_error("mesh file '" + filename + "' is empty");
     size = static_cast<std::uintmax_t>(probe.tellg());
   }
+  const std::string extension = internal::file_extension(filename);
+  if(extension == "ply") {  // read by the package: CGAL 5.5's PLY reader trusts the file (internal/read_PLY_soup.h)
+    std::ifstream in(filename, std::ios::binary);
+    std::vector<std::array<double, 3>> points;
+    std::vector<std::vector<std::size_t>> polygons;
+    internal::Ply_soup_reader(in, filename, size).read(points, polygons);
+    try {
+      return clean_triangle_soup<Gt>(points, polygons);
+    } catch(const Invalid_input_error& e) {
+      throw Invalid_input_error("mesh file '" + filename + "': " + e.what());
+    }
+  }
   // What CGAL 5.5's readers would trust and should not (internal/mesh_file_checks.h)
-  if(internal::file_extension(filename) == "off") internal::check_OFF_counts(filename, size);
+  if(extension == "off") internal::check_OFF_counts(filename, size);
   std::vector<typename Gt::Point_3> points;
   std::vector<std::vector<std::size_t>> polygons;
   bool ok = false;
