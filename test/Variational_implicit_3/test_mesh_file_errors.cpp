@@ -98,13 +98,34 @@ TEST(HostileMeshFiles, BinaryOffHeaderCountBeyondTheFile)
   EXPECT_NE(e.find("binary"), std::string::npos) << e;
 }
 
-TEST(HostileMeshFiles, OffCountsThatFitAreLeftToTheReader)
+TEST(HostileMeshFiles, OffWithCommentsColoursAndHomogeneousCoordinatesReads)
 {
-  // comments, blank lines, a colour per vertex: the header check lets these through
+  // comments, blank lines, a colour per vertex and per face
   const auto soup = VI::read_triangle_soup<K>(write_file("commented.off",
-      "# a tetrahedron\nCOFF\n\n# counts\n4 4 0\n0 0 0 1 0 0 1\n1 0 0 0 1 0 1\n0 1 0 0 0 1 1\n0 0 1 1 1 1 1\n" +
-      std::string(tetrahedron_faces)));
+      "# a tetrahedron\nCOFF\n\n# counts\n4 4 0\n0 0 0 1 0 0 1\n1 0 0 0 1 0 1\n0 1 0 0 0 1 1\n0 0 1 1 1 1 1\n"
+      "3 0 2 1 255 0 0\n3 0 1 3\n3 1 2 3 0 0 255\n3 0 3 2\n"));
   EXPECT_EQ(soup.facts.faces, 4u);
+  EXPECT_EQ(soup.facts.orientation, VI::Mesh_orientation::outward);
+  // x y z w: the tetrahedron at half size
+  const auto half = VI::read_triangle_soup<K>(
+      write_file("homogeneous.off", "4OFF\n4 4 0\n0 0 0 2\n1 0 0 2\n0 1 0 2\n0 0 1 2\n" + std::string(tetrahedron_faces)));
+  EXPECT_NEAR(half.facts.signed_volume, 1.0 / 48, 1e-15);
+}
+
+// ASCII OFF is read by the package (internal/read_OFF_soup.h). Found by fuzz_mesh: a COFF vertex line
+// with fewer entries than its colour made CGAL's scanner index an empty vector (undefined behaviour).
+// The fuzzer's input, byte for byte.
+TEST(HostileMeshFiles, OffColourLineTooShort)
+{
+  const std::string e = io_error("short_colour.off",
+      "COFF\n3 1 0\nFF\n3 1 0\n0 0 0 1 0 1\n0 1 0 0 0 1 1\0323 0 1 2 20 0 0 1 0 1\n0 1 0 0 0 1 1\0323 0 1 2 255 0 0\n");
+  EXPECT_NE(e.find("line 3: vertex 0: expected 3 coordinates, found 1"), std::string::npos) << e;
+  EXPECT_NE(io_error("short.off", "OFF\n4 1 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n# no faces\n").find("line 7: the file ends after 0 of the 1 faces"),
+            std::string::npos);
+  EXPECT_NE(io_error("face.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n4 0 1 2\n").find("line 6: face 0: 4 vertices announced, 3"),
+            std::string::npos);
+  EXPECT_NE(io_error("index.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 -1 2\n").find("line 6: '-1' is not a vertex index"),
+            std::string::npos);
 }
 
 TEST(HostileMeshFiles, NonFiniteCoordinateInOffNamesTheLine)

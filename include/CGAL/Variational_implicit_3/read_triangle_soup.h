@@ -1,9 +1,9 @@
 // Copyright (c) 2026 The Variational_implicit_3 developers.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// Reading a mesh file (OFF, OBJ, PLY, STL: whatever CGAL::IO::read_polygon_soup reads) into a cleaned
-// triangle soup, with a short summary of the input's facts; conversion to a Surface_mesh or Polyhedron_3
-// where the soup is a valid polygon mesh.
+// Reading a mesh file (OFF, OBJ, PLY, STL: what CGAL::IO::read_polygon_soup reads, ASCII OFF and PLY
+// by the package's own readers) into a cleaned triangle soup, with a short summary of the input's
+// facts; conversion to a Surface_mesh or Polyhedron_3 where the soup is a valid polygon mesh.
 
 #ifndef CGAL_VARIATIONAL_IMPLICIT_3_READ_TRIANGLE_SOUP_H
 #define CGAL_VARIATIONAL_IMPLICIT_3_READ_TRIANGLE_SOUP_H
@@ -11,6 +11,7 @@
 #include <CGAL/Variational_implicit_3/exceptions.h>
 #include <CGAL/Variational_implicit_3/internal/Soup_topology.h>
 #include <CGAL/Variational_implicit_3/internal/mesh_file_checks.h>
+#include <CGAL/Variational_implicit_3/internal/read_OFF_soup.h>
 #include <CGAL/Variational_implicit_3/internal/read_PLY_soup.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -312,9 +313,9 @@ Triangle_soup<Gt> clean_triangle_soup(const PointRange& points, const PolygonRan
 }
 
 /// \ingroup PkgVariationalImplicit3Ref
-/// Reads a mesh file (OFF, OBJ, PLY, STL, by extension; OFF, OBJ and STL through
-/// `CGAL::IO::read_polygon_soup`, PLY by the package's own reader of vertices and faces) into a
-/// cleaned triangle soup; see `clean_triangle_soup()`. Works whether or not the file is a valid polygon
+/// Reads a mesh file (OFF, OBJ, PLY, STL, by extension; OBJ, STL and binary OFF through
+/// `CGAL::IO::read_polygon_soup`, ASCII OFF and PLY by the package's own readers of vertices and
+/// faces, which bound every count by the file's size) into a cleaned triangle soup; see `clean_triangle_soup()`. Works whether or not the file is a valid polygon
 /// mesh (non-manifold, unwelded, inconsistently oriented files are fine).
 /// \throws IO_error if the file cannot be opened, its format is unknown, or its content is malformed
 /// \throws Invalid_input_error as `clean_triangle_soup()` (no faces, non-finite coordinates, all degenerate)
@@ -330,19 +331,27 @@ Triangle_soup<Gt> read_triangle_soup(const std::string& filename)
     size = static_cast<std::uintmax_t>(probe.tellg());
   }
   const std::string extension = internal::file_extension(filename);
-  if(extension == "ply") {  // read by the package: CGAL 5.5's PLY reader trusts the file (internal/read_PLY_soup.h)
-    std::ifstream in(filename, std::ios::binary);
-    std::vector<std::array<double, 3>> points;
-    std::vector<std::vector<std::size_t>> polygons;
-    internal::Ply_soup_reader(in, filename, size).read(points, polygons);
+  // Read by the package where CGAL 5.5's readers trust the file (ASCII OFF, PLY; see their headers)
+  auto clean = [&](const auto& points, const auto& polygons) {
     try {
       return clean_triangle_soup<Gt>(points, polygons);
     } catch(const Invalid_input_error& e) {
       throw Invalid_input_error("mesh file '" + filename + "': " + e.what());
     }
+  };
+  if(extension == "ply") {
+    std::ifstream in(filename, std::ios::binary);
+    std::vector<std::array<double, 3>> points;
+    std::vector<std::vector<std::size_t>> polygons;
+    internal::Ply_soup_reader(in, filename, size).read(points, polygons);
+    return clean(points, polygons);
   }
-  // What CGAL 5.5's readers would trust and should not (internal/mesh_file_checks.h)
-  if(extension == "off") internal::check_OFF_counts(filename, size);
+  if(extension == "off") {
+    internal::check_OFF_counts(filename, size);  // binary OFF goes on to CGAL's reader
+    std::vector<std::array<double, 3>> points;
+    std::vector<std::vector<std::size_t>> polygons;
+    if(internal::read_ASCII_OFF_soup(filename, points, polygons)) return clean(points, polygons);
+  }
   std::vector<typename Gt::Point_3> points;
   std::vector<std::vector<std::size_t>> polygons;
   bool ok = false;
@@ -352,8 +361,8 @@ Triangle_soup<Gt> read_triangle_soup(const std::string& filename)
     throw IO_error("cannot read mesh file '" + filename + "': " + e.what());
   }
   if(!ok) {
-    // CGAL's readers stop at a non-finite coordinate without saying where: find its line
-    const std::string where = internal::find_non_finite_coordinate(filename);
+    // CGAL's OBJ reader stops at a non-finite coordinate without saying where: find its line
+    const std::string where = extension == "obj" ? internal::find_non_finite_OBJ_coordinate(filename) : std::string();
     if(!where.empty()) throw IO_error("cannot read mesh file '" + filename + "': " + where);
     if(points.empty() && polygons.empty())
       throw IO_error("cannot read mesh file '" + filename + "' (unknown format or malformed content; "

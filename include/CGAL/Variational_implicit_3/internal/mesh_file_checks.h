@@ -5,8 +5,9 @@
 // - before: an OFF header's counts against what the file's bytes can hold. CGAL 5.5's OFF reader
 //   resizes its arrays to the counts the header announces (a 2-billion face count: std::bad_alloc)
 //   and computes a halfedge estimate in int (overflow, undefined behaviour, past a billion).
-// - after a reader failed: the line of the first non-finite coordinate (nan, inf, 1e999) of an ASCII
-//   OFF or OBJ file; CGAL's readers stop there without saying where.
+// - after CGAL's OBJ reader failed: the line of the first non-finite coordinate (nan, inf, 1e999);
+//   the reader stops there without saying where. (ASCII OFF and PLY are read by the package, which
+//   names the line itself: read_OFF_soup.h, read_PLY_soup.h.)
 
 #ifndef CGAL_VARIATIONAL_IMPLICIT_3_INTERNAL_MESH_FILE_CHECKS_H
 #define CGAL_VARIATIONAL_IMPLICIT_3_INTERNAL_MESH_FILE_CHECKS_H
@@ -50,7 +51,10 @@ inline std::size_t count_lines(const std::string& filename)
 // stream operations), but in long long, so that counts CGAL would mishandle are seen as they are.
 struct Off_header_counts
 {
+  bool off = false;          // OFF, not SKEL
   bool binary = false;
+  bool homogeneous = false;  // the '4' prefix: x y z w
+  long long dimension = 3;   // given after the 'n' prefix
   long long vertices = 0, faces = 0;
   std::uintmax_t end = 0;  // offset of the first byte after the counts
 };
@@ -78,18 +82,19 @@ inline bool read_OFF_header_counts(std::istream& in, Off_header_counts& h)
   if(keyword.compare(0, 2, "ST") == 0) j += 2;
   if(j < keyword.size() && keyword[j] == 'C') ++j;
   if(j < keyword.size() && keyword[j] == 'N') ++j;
-  if(j < keyword.size() && keyword[j] == '4') ++j;
+  h.homogeneous = j < keyword.size() && keyword[j] == '4';
+  if(h.homogeneous) ++j;
   const bool n_dimensional = j < keyword.size() && keyword[j] == 'n';
   if(n_dimensional) ++j;
   const bool off = keyword.compare(j, std::string::npos, "OFF") == 0;
   if(!off && keyword.compare(j, std::string::npos, "SKEL") != 0) return false;
+  h.off = off;
   skip_OFF_comments(in);
   if(!in.get(c)) return false;
   long long e = 0;
   if(std::isdigit(static_cast<unsigned char>(c))) {
     in.putback(c);
-    long long dimension = 0;
-    if(n_dimensional && !(in >> dimension)) return false;
+    if(n_dimensional && !(in >> h.dimension)) return false;
     if(!(in >> h.vertices >> h.faces) || (off && !(in >> e))) return false;
   } else {
     std::string word(1, c);
@@ -105,8 +110,7 @@ inline bool read_OFF_header_counts(std::istream& in, Off_header_counts& h)
                                     (std::uint32_t(b[2]) << 8) | std::uint32_t(b[3]));
       return true;
     };
-    long long dimension = 0;
-    if((n_dimensional && !int32(dimension)) || !int32(h.vertices) || !int32(h.faces) || (off && !int32(e))) return false;
+    if((n_dimensional && !int32(h.dimension)) || !int32(h.vertices) || !int32(h.faces) || (off && !int32(e))) return false;
   }
   const std::streamoff end = in.tellg();
   if(end < 0) return false;
@@ -153,44 +157,18 @@ inline bool is_non_finite_number(const std::string& t)
   return end != t.c_str() && *end == '\0' && !std::isfinite(v);
 }
 
-// The first line of an ASCII OFF or OBJ file with a non-finite vertex coordinate, as
-// "line 7: non-finite coordinate 'nan'"; "" if there is none or the format has no lines.
-inline std::string find_non_finite_coordinate(const std::string& filename)
+// The first line of an OBJ file with a non-finite vertex coordinate, as
+// "line 7: non-finite coordinate 'nan'"; "" if there is none.
+inline std::string find_non_finite_OBJ_coordinate(const std::string& filename)
 {
-  const std::string ext = file_extension(filename);
   std::ifstream in(filename, std::ios::binary);
-  if(ext == "obj") {
-    std::string line;
-    for(std::size_t number = 1; std::getline(in, line); ++number) {
-      std::istringstream fields(line);
-      std::string t;
-      if(!(fields >> t) || t != "v") continue;
-      while(fields >> t)
-        if(is_non_finite_number(t)) return "line " + std::to_string(number) + ": non-finite coordinate '" + t + "'";
-    }
-    return std::string();
-  }
-  if(ext != "off") return std::string();
-  Off_header_counts h;
-  if(!read_OFF_header_counts(in, h) || h.binary) return std::string();
-  long long vertices = h.vertices;
-  // the line the counts end on
-  std::size_t counts_line = 1;
-  {
-    std::ifstream again(filename, std::ios::binary);
-    for(std::uintmax_t i = 0; i < h.end; ++i) counts_line += again.get() == '\n' ? 1 : 0;
-  }
-  // The vertex lines follow, one a vertex (coordinates, then optional normal, colour, texture
-  // coordinates), blank and comment lines aside; the first getline ends the counts' line.
   std::string line;
-  std::getline(in, line);
-  for(std::size_t number = counts_line; vertices > 0 && std::getline(in, line);) {
-    ++number;
-    std::istringstream fields(line.substr(0, line.find('#')));
-    bool any = false;
-    for(std::string f; fields >> f; any = true)
-      if(is_non_finite_number(f)) return "line " + std::to_string(number) + ": non-finite coordinate '" + f + "'";
-    if(any) --vertices;
+  for(std::size_t number = 1; std::getline(in, line); ++number) {
+    std::istringstream fields(line);
+    std::string t;
+    if(!(fields >> t) || t != "v") continue;
+    while(fields >> t)
+      if(is_non_finite_number(t)) return "line " + std::to_string(number) + ": non-finite coordinate '" + t + "'";
   }
   return std::string();
 }
