@@ -206,3 +206,19 @@ TEST(HostileMeshFiles, PlyCountsAndListSizesAreBoundedByTheFile)
   EXPECT_NE(io_error("negative.ply", "ply\nformat ascii 1.0\nelement vertex -1\nend_header\n").find("line 3"),
             std::string::npos);
 }
+
+// Found by fuzz_mesh: a binary PLY vertex at x = -4.5e279 made the oracle's winding numbers NaN (the
+// products of lengths overflow). Coordinates beyond 1e30 in magnitude are refused by the cleaning.
+TEST(HostileMeshFiles, CoordinatesTooLargeForTheOracle)
+{
+  try {
+    VI::read_triangle_soup<K>(write_file("huge.off", "OFF\n4 4 0\n-4.538015467766672e+279 0 0\n0 0 1\n0 1 0\n1 0 0\n" +
+                                                         std::string(tetrahedron_faces)));
+    ADD_FAILURE() << "no exception";
+  } catch(const VI::Invalid_input_error& e) {
+    EXPECT_NE(std::string(e.what()).find("vertex 0 has a coordinate of magnitude 4.53802e+279"), std::string::npos) << e.what();
+  }
+  // just within the bound: read
+  EXPECT_EQ(VI::read_triangle_soup<K>(write_file("large.off", "OFF\n4 4 0\n0 0 0\n1e30 0 0\n0 1e30 0\n0 0 1e30\n" +
+                                                                  std::string(tetrahedron_faces))).facts.faces, 4u);
+}

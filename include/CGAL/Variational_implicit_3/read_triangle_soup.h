@@ -185,6 +185,12 @@ void triangulate_polygon(const std::vector<std::size_t>& poly, const std::vector
   out.push_back({poly[idx[0]], poly[idx[1]], poly[idx[2]]});
 }
 
+/// The largest coordinate magnitude a mesh may have. The oracle's hierarchical winding number takes
+/// 1/|r|^10 on the way to its order-3 term (Fast_winding_number.h), which underflows, and its volumes
+/// and moments multiply up to five lengths, which overflow, for lengths much beyond 1e30; no real
+/// mesh comes near it (1e30 m is a thousand times the observable universe).
+constexpr double max_coordinate_magnitude = 1e30;
+
 /// Cleaning plus the connectivity analysis, shared by the public reader and the oracle.
 template <class Gt, class PointRange, class PolygonRange>
 Triangle_soup<Gt> clean_soup(const PointRange& in_points, const PolygonRange& in_polygons, Soup_topology* topology)
@@ -217,6 +223,15 @@ Triangle_soup<Gt> clean_soup(const PointRange& in_points, const PolygonRange& in
         const auto c = xyz(pts[v]);
         if(!std::isfinite(c[0]) || !std::isfinite(c[1]) || !std::isfinite(c[2]))
           throw Invalid_input_error("vertex " + std::to_string(v) + " has a non-finite coordinate");
+        // Beyond max_coordinate_magnitude the oracle's products overflow (found by fuzzing: a
+        // coordinate of -4.5e279 made the winding number NaN).
+        for(int k = 0; k < 3; ++k)
+          if(std::abs(c[k]) > max_coordinate_magnitude) {
+            std::ostringstream s;
+            s << "vertex " << v << " has a coordinate of magnitude " << std::abs(c[k]) << ", beyond "
+              << max_coordinate_magnitude << " (the oracle's computations would overflow): rescale the mesh";
+            throw Invalid_input_error(s.str());
+          }
       }
     }
     ++polygon_index;
@@ -305,7 +320,8 @@ Triangle_soup<Gt> clean_soup(const PointRange& in_points, const PolygonRange& in
 /// \param points a range of points (anything with `x()`, `y()`, `z()`)
 /// \param polygons a range of ranges of indices into `points`
 /// \throws Invalid_input_error if there are no faces, a face references a missing vertex, a referenced
-///         vertex has a non-finite coordinate, or every face is degenerate.
+///         vertex has a non-finite coordinate or one beyond 1e30 in
+///         magnitude, or every face is degenerate.
 template <class Gt = CGAL::Exact_predicates_inexact_constructions_kernel, class PointRange, class PolygonRange>
 Triangle_soup<Gt> clean_triangle_soup(const PointRange& points, const PolygonRange& polygons)
 {
