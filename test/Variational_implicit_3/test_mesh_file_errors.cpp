@@ -120,6 +120,10 @@ TEST(HostileMeshFiles, OffColourLineTooShort)
   const std::string e = io_error("short_colour.off",
       "COFF\n3 1 0\nFF\n3 1 0\n0 0 0 1 0 1\n0 1 0 0 0 1 1\0323 0 1 2 20 0 0 1 0 1\n0 1 0 0 0 1 1\0323 0 1 2 255 0 0\n");
   EXPECT_NE(e.find("line 3: vertex 0: expected 3 coordinates, found 1"), std::string::npos) << e;
+  // found by fuzz_mesh: counts that end the file ("010" without a newline) skipped every check
+  const std::string end = io_error("counts_at_end.off", "COFF\n3 1 010");
+  EXPECT_NE(end.find("3 vertices and 1 faces, but the file has 2 lines (12 bytes)"), std::string::npos) << end;
+  EXPECT_NE(io_error("skel.off", "SKEL\n2 1\n0 0 0\n1 1 1\n2 0 1\n").find("SKEL"), std::string::npos);
   EXPECT_NE(io_error("short.off", "OFF\n4 1 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n# no faces\n").find("line 7: the file ends after 0 of the 1 faces"),
             std::string::npos);
   EXPECT_NE(io_error("face.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n4 0 1 2\n").find("line 6: face 0: 4 vertices announced, 3"),

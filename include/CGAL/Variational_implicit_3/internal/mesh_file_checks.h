@@ -112,6 +112,11 @@ inline bool read_OFF_header_counts(std::istream& in, Off_header_counts& h)
     };
     if((n_dimensional && !int32(h.dimension)) || !int32(h.vertices) || !int32(h.faces) || (off && !int32(e))) return false;
   }
+  // counts that end the file leave eofbit set, and tellg() then fails (found by fuzzing: the check
+  // was skipped for "COFF\n3 1 0" without a newline, and CGAL's scanner read past its vectors)
+  const bool at_end = in.eof();
+  in.clear();
+  if(at_end) in.seekg(0, std::ios::end);
   const std::streamoff end = in.tellg();
   if(end < 0) return false;
   h.end = static_cast<std::uintmax_t>(end);

@@ -33,15 +33,16 @@ namespace Variational_implicit_3 {
 namespace internal {
 
 /// Reads the ASCII OFF file `filename` into `points` and `polygons`; returns false, reading nothing,
-/// if it is not an ASCII OFF file (binary, SKEL, or a header CGAL's reader would refuse: that reader
-/// then says so). Call check_OFF_counts() first.
+/// if it is not an ASCII OFF file (binary, or a header CGAL's reader would refuse: that reader then
+/// says so). Call check_OFF_counts() first.
 /// \throws IO_error naming the line that is wrong, or the end of a truncated file.
 inline bool read_ASCII_OFF_soup(const std::string& filename, std::vector<std::array<double, 3>>& points,
                                 std::vector<std::vector<std::size_t>>& polygons)
 {
   std::ifstream in(filename, std::ios::binary);
   Off_header_counts h;
-  if(!read_OFF_header_counts(in, h) || h.binary || !h.off) return false;
+  if(!read_OFF_header_counts(in, h) || h.binary) return false;
+  if(!h.off) throw IO_error("mesh file '" + filename + "': a SKEL file (points and polylines), not a mesh");
   if(h.dimension != 3)
     throw IO_error("mesh file '" + filename + "': an OFF file of dimension " + std::to_string(h.dimension) +
                    " (only 3 is read)");
