@@ -237,6 +237,23 @@ TEST(WindingNumber, FastMatchesExactSumOnProceduralShapes)
   }
 }
 
+// Found by fuzz_mesh: on a mesh of coordinates near 1e-38 the far field formed 1/|r|^10 (inf) and
+// gave an infinite winding number where the exact sum gives -0.69. Tiny and huge scales alike.
+TEST(WindingNumber, FarFieldStaysFiniteAtExtremeScales)
+{
+  for(double scale : {1e-40, 1e-20, 1e25}) {
+    const Soup s = icosphere(2, scale);
+    const Oracle o(s.points, s.tris);
+    for(double f : {0.0, 0.5, 0.99, 1.01, 1.5, 3.0}) {
+      const Point p(f * scale * 0.6, f * scale * 0.7, f * scale * 0.38);
+      const auto fast = o.winding_numbers(p);
+      const auto exact = o.exact_winding_numbers(p);
+      ASSERT_TRUE(std::isfinite(fast.first) && std::isfinite(fast.second)) << scale << " " << f;
+      EXPECT_NEAR(fast.first, exact.first, 2e-2) << scale << " " << f;
+    }
+  }
+}
+
 TEST(WindingNumber, HigherBetaIsMoreAccurate)
 {
   Soup s = torus(96, 48);

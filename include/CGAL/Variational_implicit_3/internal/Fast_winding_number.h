@@ -182,9 +182,9 @@ public:
       const double d2 = rx * rx + ry * ry + rz * rz;
       if(d2 > nd.far2) {
         const std::size_t n = static_cast<std::size_t>(&nd - nodes_.data());
-        const double inv = 1.0 / std::sqrt(d2), inv3 = inv * inv * inv, inv5 = inv3 / d2;
-        if(want_raw || !want_ori) sr += far_field(raw_[n], rx, ry, rz, inv3, inv5);
-        if(want_ori) so += far_field(ori_[n], rx, ry, rz, inv3, inv5);
+        const double inv = 1.0 / std::sqrt(d2);
+        if(want_raw || !want_ori) sr += far_field(raw_[n], rx, ry, rz, inv);
+        if(want_ori) so += far_field(ori_[n], rx, ry, rz, inv);
       } else if(nd.leaf) {
         for(std::size_t i = nd.first, e = nd.first + nd.count; i < e; ++i) {
           const double* t = &xyz_[9 * i];
@@ -238,26 +238,30 @@ private:
     double m3[18] = {};  // sum s N_a C_jk, C the triangle's second moment about c per unit area (jk symmetric: 6)
     double l3[3] = {0, 0, 0};
   };
-  // r = c - q; order 1: m1 . r / |r|^3; order 2: tr(m2) / |r|^3 - 3 r^T m2 r / |r|^5
-  static double far_field(const Moments& M, double rx, double ry, double rz, double inv3, double inv5)
+  // r = c - q; order 1: m1 . r / |r|^3; order 2: tr(m2) / |r|^3 - 3 r^T m2 r / |r|^5;
+  // order 3: (1/2) H_ijk M3_ijk, H_ijk = -3 (d_ij r_k + d_ik r_j + d_jk r_i) / |r|^5 + 15 r_i r_j r_k / |r|^7.
+  // Evaluated in the direction u = r / |r| with powers of 1/|r| up to the 4th (`inv` = 1/|r|): the
+  // same terms, but 1/|r|^7 and 1/|r|^10 are never formed, which overflowed for |r| below 1e-30 and
+  // multiplied inf by an underflowed moment (NaN; found by fuzzing a mesh of float coordinates).
+  static double far_field(const Moments& M, double rx, double ry, double rz, double inv)
   {
+    const double ux = rx * inv, uy = ry * inv, uz = rz * inv;
+    const double inv2 = inv * inv, inv3 = inv2 * inv, inv4 = inv2 * inv2;
     const double* m = M.m2;
-    const double t1 = M.m1[0] * rx + M.m1[1] * ry + M.m1[2] * rz;
+    const double t1 = M.m1[0] * ux + M.m1[1] * uy + M.m1[2] * uz;
     const double tr = m[0] + m[4] + m[8];
-    const double quad = rx * (m[0] * rx + m[1] * ry + m[2] * rz) + ry * (m[3] * rx + m[4] * ry + m[5] * rz) +
-                        rz * (m[6] * rx + m[7] * ry + m[8] * rz);
-    // order 3: (1/2) H_ijk M3_ijk, H_ijk = -3 (d_ij r_k + d_ik r_j + d_jk r_i) / |r|^5 + 15 r_i r_j r_k / |r|^7
+    const double quad = ux * (m[0] * ux + m[1] * uy + m[2] * uz) + uy * (m[3] * ux + m[4] * uy + m[5] * uz) +
+                        uz * (m[6] * ux + m[7] * uy + m[8] * uz);
     const double* c3 = M.m3;
     double cubic = 0;
     for(int a = 0; a < 3; ++a) {
       const double* q = c3 + 6 * a;
-      const double qf = q[0] * rx * rx + q[3] * ry * ry + q[5] * rz * rz +
-                        2.0 * (q[1] * rx * ry + q[2] * rx * rz + q[4] * ry * rz);
-      cubic += (a == 0 ? rx : a == 1 ? ry : rz) * qf;
+      const double qf = q[0] * ux * ux + q[3] * uy * uy + q[5] * uz * uz +
+                        2.0 * (q[1] * ux * uy + q[2] * ux * uz + q[4] * uy * uz);
+      cubic += (a == 0 ? ux : a == 1 ? uy : uz) * qf;
     }
-    const double lin = M.l3[0] * rx + M.l3[1] * ry + M.l3[2] * rz;
-    const double inv7 = inv5 * inv5 / inv3; // 1/|r|^7
-    return (t1 + tr) * inv3 - 3.0 * quad * inv5 - 1.5 * lin * inv5 + 7.5 * cubic * inv7;
+    const double lin = M.l3[0] * ux + M.l3[1] * uy + M.l3[2] * uz;
+    return t1 * inv2 + (tr - 3.0 * quad) * inv3 + (7.5 * cubic - 1.5 * lin) * inv4;
   }
 
   double beta_ = 2.0;
