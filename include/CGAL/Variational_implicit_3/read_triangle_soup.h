@@ -1,15 +1,18 @@
 // Copyright (c) 2026 The Variational_implicit_3 developers.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// Reading a mesh file (OFF, OBJ, PLY, STL: whatever CGAL::IO::read_polygon_soup reads) into a cleaned
-// triangle soup, with a short summary of the input's facts; conversion to a Surface_mesh or Polyhedron_3
-// where the soup is a valid polygon mesh.
+// Reading a mesh file (OFF, OBJ, PLY, STL: what CGAL::IO::read_polygon_soup reads, ASCII OFF and PLY
+// by the package's own readers) into a cleaned triangle soup, with a short summary of the input's
+// facts; conversion to a Surface_mesh or Polyhedron_3 where the soup is a valid polygon mesh.
 
 #ifndef CGAL_VARIATIONAL_IMPLICIT_3_READ_TRIANGLE_SOUP_H
 #define CGAL_VARIATIONAL_IMPLICIT_3_READ_TRIANGLE_SOUP_H
 
 #include <CGAL/Variational_implicit_3/exceptions.h>
 #include <CGAL/Variational_implicit_3/internal/Soup_topology.h>
+#include <CGAL/Variational_implicit_3/internal/mesh_file_checks.h>
+#include <CGAL/Variational_implicit_3/internal/read_OFF_soup.h>
+#include <CGAL/Variational_implicit_3/internal/read_PLY_soup.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/IO/polygon_soup_io.h>
@@ -19,6 +22,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <fstream>
 #include <iterator>
 #include <sstream>
@@ -181,6 +185,12 @@ void triangulate_polygon(const std::vector<std::size_t>& poly, const std::vector
   out.push_back({poly[idx[0]], poly[idx[1]], poly[idx[2]]});
 }
 
+/// The largest coordinate magnitude a mesh may have. The oracle's hierarchical winding number takes
+/// 1/|r|^10 on the way to its order-3 term (Fast_winding_number.h), which underflows, and its volumes
+/// and moments multiply up to five lengths, which overflow, for lengths much beyond 1e30; no real
+/// mesh comes near it (1e30 m is a thousand times the observable universe).
+constexpr double max_coordinate_magnitude = 1e30;
+
 /// Cleaning plus the connectivity analysis, shared by the public reader and the oracle.
 template <class Gt, class PointRange, class PolygonRange>
 Triangle_soup<Gt> clean_soup(const PointRange& in_points, const PolygonRange& in_polygons, Soup_topology* topology)
@@ -213,6 +223,15 @@ Triangle_soup<Gt> clean_soup(const PointRange& in_points, const PolygonRange& in
         const auto c = xyz(pts[v]);
         if(!std::isfinite(c[0]) || !std::isfinite(c[1]) || !std::isfinite(c[2]))
           throw Invalid_input_error("vertex " + std::to_string(v) + " has a non-finite coordinate");
+        // Beyond max_coordinate_magnitude the oracle's products overflow (found by fuzzing: a
+        // coordinate of -4.5e279 made the winding number NaN).
+        for(int k = 0; k < 3; ++k)
+          if(std::abs(c[k]) > max_coordinate_magnitude) {
+            std::ostringstream s;
+            s << "vertex " << v << " has a coordinate of magnitude " << std::abs(c[k]) << ", beyond "
+              << max_coordinate_magnitude << " (the oracle's computations would overflow): rescale the mesh";
+            throw Invalid_input_error(s.str());
+          }
       }
     }
     ++polygon_index;
@@ -301,7 +320,8 @@ Triangle_soup<Gt> clean_soup(const PointRange& in_points, const PolygonRange& in
 /// \param points a range of points (anything with `x()`, `y()`, `z()`)
 /// \param polygons a range of ranges of indices into `points`
 /// \throws Invalid_input_error if there are no faces, a face references a missing vertex, a referenced
-///         vertex has a non-finite coordinate, or every face is degenerate.
+///         vertex has a non-finite coordinate or one beyond 1e30 in
+///         magnitude, or every face is degenerate.
 template <class Gt = CGAL::Exact_predicates_inexact_constructions_kernel, class PointRange, class PolygonRange>
 Triangle_soup<Gt> clean_triangle_soup(const PointRange& points, const PolygonRange& polygons)
 {
@@ -309,19 +329,44 @@ Triangle_soup<Gt> clean_triangle_soup(const PointRange& points, const PolygonRan
 }
 
 /// \ingroup PkgVariationalImplicit3Ref
-/// Reads a mesh file (OFF, OBJ, PLY, STL, by extension, through `CGAL::IO::read_polygon_soup`) into a
-/// cleaned triangle soup; see `clean_triangle_soup()`. Works whether or not the file is a valid polygon
+/// Reads a mesh file (OFF, OBJ, PLY, STL, by extension; OBJ, STL and binary OFF through
+/// `CGAL::IO::read_polygon_soup`, ASCII OFF and PLY by the package's own readers of vertices and
+/// faces, which bound every count by the file's size) into a cleaned triangle soup; see `clean_triangle_soup()`. Works whether or not the file is a valid polygon
 /// mesh (non-manifold, unwelded, inconsistently oriented files are fine).
 /// \throws IO_error if the file cannot be opened, its format is unknown, or its content is malformed
 /// \throws Invalid_input_error as `clean_triangle_soup()` (no faces, non-finite coordinates, all degenerate)
 template <class Gt = CGAL::Exact_predicates_inexact_constructions_kernel>
 Triangle_soup<Gt> read_triangle_soup(const std::string& filename)
 {
+  std::uintmax_t size = 0;
   {
     std::ifstream probe(filename, std::ios::binary);
     if(!probe) throw IO_error("cannot open mesh file '" + filename + "'");
     probe.seekg(0, std::ios::end);
     if(probe.tellg() <= 0) throw IO_error("mesh file '" + filename + "' is empty");
+    size = static_cast<std::uintmax_t>(probe.tellg());
+  }
+  const std::string extension = internal::file_extension(filename);
+  // Read by the package where CGAL 5.5's readers trust the file (ASCII OFF, PLY; see their headers)
+  auto clean = [&](const auto& points, const auto& polygons) {
+    try {
+      return clean_triangle_soup<Gt>(points, polygons);
+    } catch(const Invalid_input_error& e) {
+      throw Invalid_input_error("mesh file '" + filename + "': " + e.what());
+    }
+  };
+  if(extension == "ply") {
+    std::ifstream in(filename, std::ios::binary);
+    std::vector<std::array<double, 3>> points;
+    std::vector<std::vector<std::size_t>> polygons;
+    internal::Ply_soup_reader(in, filename, size).read(points, polygons);
+    return clean(points, polygons);
+  }
+  if(extension == "off") {
+    internal::check_OFF_counts(filename, size);  // binary OFF goes on to CGAL's reader
+    std::vector<std::array<double, 3>> points;
+    std::vector<std::vector<std::size_t>> polygons;
+    if(internal::read_ASCII_OFF_soup(filename, points, polygons)) return clean(points, polygons);
   }
   std::vector<typename Gt::Point_3> points;
   std::vector<std::vector<std::size_t>> polygons;
@@ -332,6 +377,9 @@ Triangle_soup<Gt> read_triangle_soup(const std::string& filename)
     throw IO_error("cannot read mesh file '" + filename + "': " + e.what());
   }
   if(!ok) {
+    // CGAL's OBJ reader stops at a non-finite coordinate without saying where: find its line
+    const std::string where = extension == "obj" ? internal::find_non_finite_OBJ_coordinate(filename) : std::string();
+    if(!where.empty()) throw IO_error("cannot read mesh file '" + filename + "': " + where);
     if(points.empty() && polygons.empty())
       throw IO_error("cannot read mesh file '" + filename + "' (unknown format or malformed content; "
                      "OFF, OBJ, PLY and STL are read)");
