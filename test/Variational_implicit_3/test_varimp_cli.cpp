@@ -299,11 +299,12 @@ TEST_F(Cli, SignalsStopTheFitAndKeepTheBestFunction)
     EXPECT_GT(json_value(json, "max_error"), 0);
     EXPECT_NE(slurp(dir + "/stderr").find("interrupted"), std::string::npos);
   }
-  // A large input: the signal arrives while the oracle is built, before any iteration.
+  // A large input: the signal arrives while the mesh is read or its oracle built, before any
+  // iteration (and after the handlers are in place: a background job of sh ignores SIGINT until then).
   const std::string big = off("big.off", torus(1.0, 0.2, 800, 400));
   std::remove(model.c_str());
   std::remove(report.c_str());
-  EXPECT_EQ(run_and_signal(dir, "fit " + big + " -o " + model + " --report " + report, 0.3, "INT"), 130)
+  EXPECT_EQ(run_and_signal(dir, "fit " + big + " -o " + model + " --report " + report, 1.5, "INT"), 130)
       << slurp(dir + "/stderr");
   EXPECT_FALSE(exists(model));
   const std::string json = slurp(report);
