@@ -10,10 +10,9 @@
 #include <CGAL/Variational_implicit_3/mesh_implicit.h>
 #include <CGAL/Variational_implicit_function_3.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
+#include <CGAL/Variational_implicit_3/internal/mesh_file_checks.h>
 #include <CGAL/Variational_implicit_3/internal/thread_limit.h>
 
-#include <algorithm>
-#include <cctype>
 #include <string>
 
 namespace varimp {
@@ -43,9 +42,8 @@ inline CGAL::Variational_implicit_3::Surface_meshing_options meshing_options(con
 /// `check_output_path()` for a mesh, whose format comes from its extension.
 inline void check_mesh_path(const std::string& path, const std::string& what)
 {
-  std::string ext = path.substr((std::min)(path.size(), path.find_last_of('.')));
-  for(char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
-  if(ext != ".off" && ext != ".obj" && ext != ".ply" && ext != ".stl")
+  const std::string ext = CGAL::Variational_implicit_3::internal::file_extension(path);
+  if(ext != "off" && ext != "obj" && ext != "ply" && ext != "stl")
     throw Usage_error(what + " '" + path + "' has no mesh extension: use .off, .obj, .ply or .stl");
   check_output_path(path, what);
 }

@@ -240,8 +240,10 @@ public:
     } catch(const Interrupted_error&) {
       // The iteration under way is dropped; `best` and the report hold the last finished one's.
       report_.stop_reason = "interrupted";
-      report_.seconds_total = seconds_since(start_);
-      if(best.size() == 0) throw;
+      if(best.size() == 0) {
+        report_.seconds_total = seconds_since(start_);
+        throw;
+      }
       break;
     }
     check_unconverged(best);
