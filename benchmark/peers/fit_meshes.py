@@ -7,12 +7,15 @@ With --poisson and/or --openvdb the peers run on the same mesh in the same run, 
 same `varimp compare`, and get a second table (time, Hausdorff, Euler, model size). With --baseline
 another varimp (say, a build of main) fits each mesh with the same flags just before this one, and a
 third table sets the two side by side: fit time without the mesh, centres, rounds, mesh checks,
-Hausdorff both ways, Euler, and the ratio of fit times (this / baseline).
+Hausdorff both ways, Euler, and the ratio of fit times (this / baseline). With --floor BENCH_FLOOR
+(build/benchmark/bench_floor) each fitted model's floor is timed after its fit, one fresh iterative
+solve of its final constraints and one measurement of it, and the third table adds the floor and
+fit time / floor.
 
     fit_meshes.py --varimp build/src/varimp/varimp --meshes DIR [--names spot.obj horse.ply ...]
                   [--tolerance 1e-3] [--out fit-results] [--threads 2] [--extra "--max-centers 8000"]
                   [--poisson build/benchmark/poisson_peer] [--openvdb [--resolution 512]]
-                  [--baseline OTHER_VARIMP]
+                  [--baseline OTHER_VARIMP] [--floor build/benchmark/bench_floor]
 """
 import argparse
 import json
@@ -67,6 +70,12 @@ def fit_seconds(rep):
     return rep["seconds"]["total"] - rep["seconds"]["mesh"]
 
 
+def floor_seconds(a, stem):
+    """bench_floor's floor of the model fitted to one mesh (seconds), or None."""
+    p, _ = run([a.floor, stem + ".vif", "--threads", a.threads])
+    return json.loads(p.stdout)["floor_seconds"] if p.returncode == 0 else None
+
+
 def side_by_side(result):
     """The cells of one side of the baseline table."""
     if isinstance(result, str):
@@ -112,6 +121,7 @@ def main():
     ap.add_argument("--openvdb", action="store_true", help="run OpenVDB's level set beside (openvdb_peer.py)")
     ap.add_argument("--resolution", default="512", help="OpenVDB voxel = diagonal / this (default 512)")
     ap.add_argument("--baseline", help="another varimp to fit each mesh with the same flags, just before this one")
+    ap.add_argument("--floor", help="the bench_floor program: time each fitted model's floor (solve + measurement)")
     ap.add_argument("--away-from-holes", type=float, default=0.01,
                     help="also judge our mesh without what lies within this fraction of the diagonal of the "
                          "input's holes (default 0.01; 0: off)")
@@ -143,7 +153,9 @@ def main():
             cells = [side_by_side(x) for x in (base, ours)]
             ratio = (f"{fit_seconds(rep) / fit_seconds(base[0]):.2f}" if not isinstance(base, str) and fit_seconds(base[0]) > 0
                      else "?")
-            baseline_rows.append(f"| {name} | {cells[0]} | {cells[1]} | {ratio} |")
+            floor = floor_seconds(a, stem) if a.floor else None
+            tail = (f" | {floor:.1f} | {fit_seconds(rep) / floor:.1f}" if floor else " | ? | ?") if a.floor else ""
+            baseline_rows.append(f"| {name} | {cells[0]} | {cells[1]} | {ratio}{tail} |")
             print(baseline_rows[-1], file=sys.stderr, flush=True)
         if a.poisson or a.openvdb:
             peer_rows.append(f"| {name} | {s['total']:.1f} | {judged(cmp)} | {32 * rep['centers'] / 1e6:.2f} "
@@ -171,8 +183,9 @@ def main():
     if baseline_rows:
         one = "fit s | centres | rounds | checks | H in→out % | H out→in % | Euler in / out"
         print()
-        print(f"| mesh | baseline: {one} | this: {one} | fit time this / baseline |")
-        print("|" + "---|" * 16)
+        floor_head = " floor s | fit / floor |" if a.floor else ""
+        print(f"| mesh | baseline: {one} | this: {one} | fit time this / baseline |{floor_head}")
+        print("|" + "---|" * (18 if a.floor else 16))
         for r in baseline_rows:
             print(r)
 

@@ -31,10 +31,11 @@ int run(const std::vector<std::string>& args)
   varimp::check_mesh_path(a.text("-o"), "the mesh");
   if(a.has("--volume")) varimp::check_output_path(volume, "the volume mesh");
   const VI::internal::Thread_limit limit(int(a.integer("--threads", 0)));
-  // Meshing asks millions of values: the far field pays for itself from the first call.
-  const CGAL::Variational_implicit_function_3<varimp::Kernel> f(VI::read_VIF<varimp::Kernel>(a.positional()[0]).model(),
-                                                                VI::Evaluation_options().force_far_field(true));
-  VI::Surface_meshing_options o = varimp::meshing_options(a, f.model().scale);
+  VI::Cubic_rbf_model model = VI::read_VIF<varimp::Kernel>(a.positional()[0]).model();
+  VI::Surface_meshing_options o = varimp::meshing_options(a, model.scale);
+  // Evaluated as finely as the facet distance needs (the default: a quarter of the tolerance).
+  const double relative_distance = o.facet_distance() > 0 ? o.facet_distance() / model.scale : 0.25 * model.tolerance;
+  const CGAL::Variational_implicit_function_3<varimp::Kernel> f(std::move(model), VI::meshing_evaluation_options(relative_distance));
   if(a.has("--cell-size")) {
     o.cell_size(a.real("--cell-size", 0) * f.model().scale);
     if(!(o.cell_size() > 0)) throw varimp::Usage_error("--cell-size must be positive");

@@ -7,6 +7,7 @@
 #ifndef CGAL_VARIATIONAL_IMPLICIT_3_EVALUATION_OPTIONS_H
 #define CGAL_VARIATIONAL_IMPLICIT_3_EVALUATION_OPTIONS_H
 
+#include <algorithm>
 #include <cstddef>
 
 namespace CGAL {
@@ -58,6 +59,18 @@ private:
   bool force_ = false;
   int order_ = 6;
 };
+
+/// \ingroup PkgVariationalImplicit3Ref
+/// The evaluation a mesher needs at a facet distance of `relative_facet_distance` (a fraction of the
+/// diagonal): the far field from the first call (meshing asks millions of values), its error bound a
+/// 25th of the facet distance (never below the default 1e-7). A root of f then moves by at most
+/// that much over the exact sum, 4% of what the facet distance allows, and the far field's build, half
+/// of a mesh of a 6,500-centre model at 1e-7, costs half as much (benchmark/README.md).
+inline Evaluation_options meshing_evaluation_options(double relative_facet_distance)
+{
+  const double bound = relative_facet_distance > 0 ? relative_facet_distance / 25 : 0.0;
+  return Evaluation_options().force_far_field(true).error_bound((std::max)(bound, 1e-7));
+}
 
 } // namespace Variational_implicit_3
 } // namespace CGAL

@@ -1,0 +1,129 @@
+// Copyright (c) 2026 The Variational_implicit_3 developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The floor of a fit (issue 18): what the fitted function costs at the very least, one fresh solve of
+// its final constraints and one measurement of it. Prints one JSON line per model. See
+// benchmark/README.md, "Fitting real meshes", and benchmark/peers/fit_meshes.py --floor.
+//
+//   bench_floor MODEL.vif [MODEL.vif ...] [--gradients 100000] [--values 200000] [--threads T]
+//
+// - The constraints are the model's centres with the values the model takes there (an interpolant
+//   takes its constraints' values at its centres, to the solve's residual); the solve is the
+//   iterative solver's, from scratch, default parameters: at a fit's sizes it is the fastest fresh
+//   solve (7x the dense Cholesky at 12,000 centres, benchmark/README.md, "Solver beyond the dense
+//   limit").
+// - The measurement is direct evaluation on both cores of values and gradients at `--gradients`
+//   points (the input's samples and vertices) and of values at `--values` points (the validation
+//   grid's nodes, the volume samples and the zero set's points): about the evaluations of one full
+//   measurement of the fitting loop at 6,000 to 10,000 centres. The points are uniform in the box of
+//   the centres; the cost of a direct sum does not depend on where it is taken.
+
+#include <CGAL/Variational_implicit_3/IO.h>
+#include <CGAL/Variational_implicit_3/internal/Iterative_cubic_rbf_solver.h>
+#include <CGAL/Variational_implicit_3/internal/cubic_kernel_sum.h>
+#include <CGAL/Variational_implicit_3/internal/parallel.h>
+#include <CGAL/Variational_implicit_3/internal/thread_limit.h>
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <exception>
+#include <fstream>
+#include <random>
+#include <string>
+#include <vector>
+
+namespace VI = CGAL::Variational_implicit_3;
+using VI::internal::Cubic_centers_view;
+
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point t)
+{
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+}
+
+void floor_of(const std::string& path, std::size_t gradients, std::size_t values)
+{
+  std::ifstream is(path);
+  if(!is) throw std::runtime_error("cannot open " + path);
+  const VI::Cubic_rbf_model m = VI::read_VIF(is, path);
+  const std::size_t n = m.size();
+  const Cubic_centers_view view{m.cx.data(), m.cy.data(), m.cz.data(), m.weights.data(), n};
+  const auto& c = m.polynomial;
+  auto value = [&](double x, double y, double z) { return VI::internal::cubic_sum(view, x, y, z) + c[0] + c[1] * x + c[2] * y + c[3] * z; };
+
+  std::vector<std::array<double, 3>> centres(n);
+  std::vector<double> h(n);
+  std::array<double, 3> lo{{HUGE_VAL, HUGE_VAL, HUGE_VAL}}, hi{{-HUGE_VAL, -HUGE_VAL, -HUGE_VAL}};
+  for(std::size_t i = 0; i < n; ++i) {
+    centres[i] = {{m.cx[i], m.cy[i], m.cz[i]}};
+    for(int d = 0; d < 3; ++d) {
+      lo[std::size_t(d)] = std::min(lo[std::size_t(d)], centres[i][std::size_t(d)]);
+      hi[std::size_t(d)] = std::max(hi[std::size_t(d)], centres[i][std::size_t(d)]);
+    }
+  }
+  VI::internal::parallel_for_ranges(n, 64, [&](std::size_t b, std::size_t e) {
+    for(std::size_t i = b; i < e; ++i) h[i] = value(centres[i][0], centres[i][1], centres[i][2]);
+  });
+
+  auto t = std::chrono::steady_clock::now();
+  VI::internal::Iterative_cubic_rbf_solver solver;
+  solver.add_constraints(centres, h);
+  solver.solve();
+  const double solve_s = seconds_since(t);
+
+  std::mt19937_64 rng(1);
+  std::vector<std::array<double, 3>> points(gradients + values);
+  for(auto& p : points)
+    for(int d = 0; d < 3; ++d)
+      p[std::size_t(d)] = std::uniform_real_distribution<double>(lo[std::size_t(d)], hi[std::size_t(d)])(rng);
+  std::vector<double> out(points.size());
+  t = std::chrono::steady_clock::now();
+  VI::internal::parallel_for_ranges(points.size(), 64, [&](std::size_t b, std::size_t e) {
+    for(std::size_t i = b; i < e; ++i) {
+      const auto& p = points[i];
+      out[i] = i < gradients ? VI::internal::cubic_sum_and_gradient(view, p[0], p[1], p[2]).gx : value(p[0], p[1], p[2]);
+    }
+  });
+  const double measure_s = seconds_since(t);
+  double checksum = 0;  // keeps the evaluations from being optimized away
+  for(double v : out) checksum += v;
+
+  std::printf("{\"model\": \"%s\", \"centers\": %zu, \"solve_seconds\": %.3f, \"cg_iterations\": %zu, "
+              "\"residual\": %.2e, \"measure_seconds\": %.3f, \"floor_seconds\": %.3f, \"checksum\": %.6g}\n",
+              path.c_str(), n, solve_s, solver.statistics().iterations, solver.statistics().max_residual, measure_s,
+              solve_s + measure_s, checksum);
+  std::fflush(stdout);
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+  std::vector<std::string> models;
+  std::size_t gradients = 100000, values = 200000;
+  int threads = 0;
+  for(int i = 1; i < argc; ++i) {
+    if(!std::strcmp(argv[i], "--gradients") && i + 1 < argc) gradients = std::size_t(std::atol(argv[++i]));
+    else if(!std::strcmp(argv[i], "--values") && i + 1 < argc) values = std::size_t(std::atol(argv[++i]));
+    else if(!std::strcmp(argv[i], "--threads") && i + 1 < argc) threads = std::atoi(argv[++i]);
+    else if(argv[i][0] == '-') { std::fprintf(stderr, "bench_floor: unknown argument %s\n", argv[i]); return 2; }
+    else models.push_back(argv[i]);
+  }
+  if(models.empty()) {
+    std::fprintf(stderr, "usage: bench_floor MODEL.vif [MODEL.vif ...] [--gradients N] [--values N] [--threads T]\n");
+    return 2;
+  }
+  const VI::internal::Thread_limit limit(threads);
+  try {
+    for(const std::string& m : models) floor_of(m, gradients, values);
+  } catch(const std::exception& e) {
+    std::fprintf(stderr, "bench_floor: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}
