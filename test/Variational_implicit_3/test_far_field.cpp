@@ -315,6 +315,21 @@ TEST(FarFieldFunctor, FastAndExactPathsAgreeToTheBound)
   }
 }
 
+// Meshing evaluates as finely as its facet distance needs: a 25th of it, never finer than the default,
+// the far field from the first call; the values then stay within that bound of the exact sum.
+TEST(FarFieldFunctor, MeshingOptionsFollowTheFacetDistance)
+{
+  const VI::Evaluation_options fit = VI::meshing_evaluation_options(0.25 * 1e-3);
+  EXPECT_TRUE(fit.force_far_field());
+  EXPECT_DOUBLE_EQ(fit.error_bound(), 1e-5);
+  EXPECT_DOUBLE_EQ(VI::meshing_evaluation_options(1e-6).error_bound(), 1e-7);  // never below the default
+  EXPECT_DOUBLE_EQ(VI::meshing_evaluation_options(0).error_bound(), 1e-7);     // not from a fit
+  const Function f = fitted_sphere(VI::Evaluation_options(fit).far_field_min_centers(0));
+  ASSERT_TRUE(f.uses_far_field());
+  const double diag = f.model().scale;
+  for(const auto& p : functor_queries(f, 11)) EXPECT_NEAR(f(p), f.exact_value(p), 1e-5 * diag * 1.0001 + 1e-12 * diag);
+}
+
 TEST(FarFieldFunctor, SwitchesAfterTheGivenNumberOfCalls)
 {
   const std::size_t after = 50;

@@ -134,7 +134,6 @@ public:
     report_.parts = oracle_.parts();
     report_.diagonal = diagonal_;
     tol_ = options_.tolerance();
-    aim_ = checking_by_meshing() ? aim_fraction * tol_ : tol_;
     delta_ = options_.offset();
     constraints_grid_ = Point_hash_grid(tol_ / 2);
     solver_.reserve(options_.max_centers());
@@ -176,14 +175,15 @@ public:
                                solver_.polynomial()};
       poll();
       phase("measure");
-      // The input's samples first; only a function they pass is measured in full (the validation
-      // grid, the zero set's own points: three quarters of a full measurement's evaluations), with
-      // samples drawn afresh. The maximum over one sample fluctuates, and a lucky one could pass a
-      // function that is not within the tolerance: convergence must survive the second one too.
-      Measurement m = measure(f, false);
-      if(passes_samples(m, aim_)) m = measure(f, true);
+      Measurement m = measure(f);
+      // The maximum over one fresh sample fluctuates: a lucky one can pass a function that is not
+      // within the tolerance. Convergence must survive a second, independent measurement.
+      if(passes(m)) {
+        Measurement again = measure(f);
+        if(!passes(again)) m = std::move(again);
+      }
       // Samples cannot see everything the meshers will: the last word is the mesh itself.
-      if(passes(m, aim_) && checking_by_meshing()) {
+      if(passes(m) && mesher_ && options_.mesh_check()) {
         if(report_.mesh_checks < max_mesh_checks) check_by_meshing(f, m);
         else m.unchecked = true;
       }
@@ -205,15 +205,15 @@ public:
       // Keep the best function seen: a converged one, else no sign errors first, then the smallest
       // maximum error.
       const double score = score_of(m.max_error, m.sign_errors.size());
-      if(m.mesh_checked && !m.mesher_failed && !converged(m) && score < best_checked_.score)
+      if(m.mesh_checked && !m.mesher_failed && !passes(m) && score < best_checked_.score)
         best_checked_ = Checked{score, model_of(f), figures_of(m), checked_points_, checked_triangles_};
-      if(converged(m) || score < best_score) {
+      if(passes(m) || score < best_score) {
         best_score = score;
         best = model_of(f);
         publish(figures_of(m));
         report_.surface_points.clear();
         report_.surface_triangles.clear();
-        if(converged(m) && m.mesh_checked) {
+        if(passes(m) && m.mesh_checked) {
           report_.surface_points.swap(checked_points_);
           report_.surface_triangles.swap(checked_triangles_);
         }
@@ -228,7 +228,7 @@ public:
       }
       // Every iteration is told, the converging one too (its answer then changes nothing).
       const bool go_on = !options_.callback() || options_.callback()(fi);
-      if(converged(m)) { report_.converged = true; report_.stop_reason = "converged"; break; }
+      if(passes(m)) { report_.converged = true; report_.stop_reason = "converged"; break; }
       if(!go_on) { report_.stop_reason = "callback"; break; }
       if(it >= options_.max_iterations()) { report_.stop_reason = "max_iterations"; break; }
       if(options_.time_budget() > 0 && seconds_since(start_) >= options_.time_budget()) { report_.stop_reason = "time_budget"; break; }
@@ -261,10 +261,6 @@ private:
   // leaves a long tail of iterations that each add a handful of points.
   static constexpr double select_fraction = 0.7;
   static constexpr std::size_t max_mesh_checks = 8;  // each costs a meshing of the zero set
-  // The samples aim this far inside the tolerance before a mesh check: the check measures the zero
-  // set more densely than the samples do, and a check failed by a few percent (spot: samples at
-  // 0.087%, its mesh at 0.106%) costs more than the rounds that close the gap.
-  static constexpr double aim_fraction = 0.85;
 
   struct Candidate
   {
@@ -278,7 +274,6 @@ private:
     std::vector<Validation_grid::Disagreement> zero_set_errors;  // sorted by decreasing error
     std::vector<Validation_grid::Disagreement> weak_nodes;       // right sign, but barely (sorted)
     std::size_t barely_signed = 0;  // weak nodes that block convergence (see measure())
-    bool full = false;              // the validation grid and the zero set's points too (measure())
     bool mesh_checked = false;      // the zero set's mesh was measured (check_by_meshing())
     bool unchecked = false;         // it passed the samples, but no mesh check was left to confirm it
     bool mesher_failed = false;     // ... or the check's mesher found no surface
@@ -286,21 +281,9 @@ private:
     double max_error = 0, mean_error = 0;  // max_error: the larger of both directions
   };
 
-  // Measured in full, within `target` and rightly signed everywhere.
-  bool passes(const Measurement& m, double target) const
+  bool passes(const Measurement& m) const
   {
-    return m.full && passes_samples(m, target) && m.barely_signed == 0 && !m.unchecked;
-  }
-  // The samples of the input are within `target` and those of the volume rightly signed.
-  bool passes_samples(const Measurement& m, double target) const
-  {
-    return m.max_error <= target && m.sign_errors.empty();
-  }
-  bool checking_by_meshing() const { return mesher_ && options_.mesh_check(); }
-  // Within the tolerance, and confirmed by a mesh check where there is one.
-  bool converged(const Measurement& m) const
-  {
-    return passes(m, tol_) && (m.mesh_checked || !checking_by_meshing());
+    return m.max_error <= tol_ && m.sign_errors.empty() && m.barely_signed == 0 && !m.unchecked;
   }
 
   /// \throws Interrupted_error once the caller's cancel flag is raised.
@@ -689,10 +672,7 @@ private:
     add_offsets(both, sides);
   }
 
-  // The error of f: input samples against the zero set and volume samples for sign errors; `full`
-  // adds the validation grid's nodes (sign errors, weak nodes) and the zero set's own points
-  // (grid-edge crossings, seed rays) against the input.
-  Measurement measure(const Current_function& f, bool full)
+  Measurement measure(const Current_function& f)
   {
     const std::size_t N = solver_.size();
     // Fresh samples every iteration: the constraints were chosen on earlier ones, so the error
@@ -740,6 +720,12 @@ private:
       poll();
       for(std::size_t i = b; i < e; ++i) fv[i] = f.value(volume[i]);
     });
+    const auto& nodes = grid_->nodes();
+    std::vector<double> at_nodes(nodes.size());
+    parallel_for_ranges(nodes.size(), 64, [&](std::size_t b, std::size_t e) {
+      poll();
+      for(std::size_t i = b; i < e; ++i) at_nodes[i] = f.value(nodes[i]);
+    });
     report_.seconds_evaluate += seconds_since(t_eval);
 
     Measurement m;
@@ -748,8 +734,13 @@ private:
       m.max_surface_error = (std::max)(m.max_surface_error, x.error);
       sum += x.error;
     }
-    m.full = full;
-    if(full) measure_grid_and_zero_set(f, m);
+    for(const auto& e : grid_->sign_errors(at_nodes)) m.sign_errors.emplace_back(e.p, e.signed_distance);
+    m.weak_nodes = grid_->weak_nodes(at_nodes, delta_);
+    for(const auto& e : m.weak_nodes)  // f below a quarter of the distance (capped at the offset)
+      if(e.error > 0.25 * (std::min)(std::abs(e.signed_distance), delta_)) ++m.barely_signed;
+    const auto t_zero = Clock::now();
+    measure_zero_set(f, at_nodes, m);
+    report_.seconds_evaluate += seconds_since(t_zero);
     m.max_error = (std::max)(m.max_surface_error, m.max_zero_set_error);
     m.mean_error = surface.empty() ? 0.0 : sum / double(surface.size());
     for(std::size_t i = 0; i < volume.size(); ++i) {
@@ -761,27 +752,6 @@ private:
     std::stable_sort(surface.begin(), surface.end(), [](const Candidate& a, const Candidate& b) { return a.error > b.error; });
     m.surface.swap(surface);
     return m;
-  }
-
-  // The validation grid's nodes against the exact signed distances there (sign errors, weak nodes),
-  // and the zero set's own points against the input.
-  void measure_grid_and_zero_set(const Current_function& f, Measurement& m)
-  {
-    const auto t_eval = Clock::now();
-    const auto& nodes = grid_->nodes();
-    std::vector<double> at_nodes(nodes.size());
-    parallel_for_ranges(nodes.size(), 64, [&](std::size_t b, std::size_t e) {
-      poll();
-      for(std::size_t i = b; i < e; ++i) at_nodes[i] = f.value(nodes[i]);
-    });
-    for(const auto& e : grid_->sign_errors(at_nodes)) m.sign_errors.emplace_back(e.p, e.signed_distance);
-    m.weak_nodes = grid_->weak_nodes(at_nodes, delta_);
-    for(const auto& e : m.weak_nodes)  // f below a quarter of the distance (capped at the offset)
-      if(e.error > 0.25 * (std::min)(std::abs(e.signed_distance), delta_)) ++m.barely_signed;
-    const double oracle_before = report_.seconds_oracle;
-    measure_zero_set(f, at_nodes, m);
-    // Its oracle queries are counted as the oracle's.
-    report_.seconds_evaluate += seconds_since(t_eval) - (report_.seconds_oracle - oracle_before);
   }
 
   // Adds the worst samples as constraints; false if none could be added.
@@ -962,7 +932,6 @@ private:
   double diagonal_ = 1;
   std::vector<Vec3> points_;
   double tol_ = 1e-3, delta_ = 1e-2;
-  double aim_ = 1e-3;  // what the samples must pass before the mesh check (aim_fraction)
   const Surface_sampler* sampler_ = nullptr;
   std::unique_ptr<Point_hash_grid> rim_;
   std::unique_ptr<Validation_grid> grid_;
