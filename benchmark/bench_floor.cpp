@@ -19,8 +19,8 @@
 //   the centres; the cost of a direct sum does not depend on where it is taken.
 
 #include <CGAL/Variational_implicit_3/IO.h>
+#include <CGAL/Variational_implicit_3/internal/Fitting_loop.h>
 #include <CGAL/Variational_implicit_3/internal/Iterative_cubic_rbf_solver.h>
-#include <CGAL/Variational_implicit_3/internal/cubic_kernel_sum.h>
 #include <CGAL/Variational_implicit_3/internal/parallel.h>
 #include <CGAL/Variational_implicit_3/internal/thread_limit.h>
 
@@ -52,22 +52,16 @@ void floor_of(const std::string& path, std::size_t gradients, std::size_t values
   if(!is) throw std::runtime_error("cannot open " + path);
   const VI::Cubic_rbf_model m = VI::read_VIF(is, path);
   const std::size_t n = m.size();
-  const Cubic_centers_view view{m.cx.data(), m.cy.data(), m.cz.data(), m.weights.data(), n};
-  const auto& c = m.polynomial;
-  auto value = [&](double x, double y, double z) { return VI::internal::cubic_sum(view, x, y, z) + c[0] + c[1] * x + c[2] * y + c[3] * z; };
+  if(n == 0) throw std::runtime_error(path + " has no centres");
+  // The model in normalized units, as the fitting loop evaluates it.
+  const VI::internal::Current_function f{Cubic_centers_view{m.cx.data(), m.cy.data(), m.cz.data(), m.weights.data(), n},
+                                         m.polynomial};
 
   std::vector<std::array<double, 3>> centres(n);
+  for(std::size_t i = 0; i < n; ++i) centres[i] = {{m.cx[i], m.cy[i], m.cz[i]}};
   std::vector<double> h(n);
-  std::array<double, 3> lo{{HUGE_VAL, HUGE_VAL, HUGE_VAL}}, hi{{-HUGE_VAL, -HUGE_VAL, -HUGE_VAL}};
-  for(std::size_t i = 0; i < n; ++i) {
-    centres[i] = {{m.cx[i], m.cy[i], m.cz[i]}};
-    for(int d = 0; d < 3; ++d) {
-      lo[std::size_t(d)] = std::min(lo[std::size_t(d)], centres[i][std::size_t(d)]);
-      hi[std::size_t(d)] = std::max(hi[std::size_t(d)], centres[i][std::size_t(d)]);
-    }
-  }
   VI::internal::parallel_for_ranges(n, 64, [&](std::size_t b, std::size_t e) {
-    for(std::size_t i = b; i < e; ++i) h[i] = value(centres[i][0], centres[i][1], centres[i][2]);
+    for(std::size_t i = b; i < e; ++i) h[i] = f.value(centres[i]);
   });
 
   auto t = std::chrono::steady_clock::now();
@@ -76,18 +70,18 @@ void floor_of(const std::string& path, std::size_t gradients, std::size_t values
   solver.solve();
   const double solve_s = seconds_since(t);
 
+  auto spread = [](const std::vector<double>& v) {  // uniform over the centres' extent along one axis
+    const auto [lo, hi] = std::minmax_element(v.begin(), v.end());
+    return std::uniform_real_distribution<double>(*lo, *hi);
+  };
+  std::array<std::uniform_real_distribution<double>, 3> axis{{spread(m.cx), spread(m.cy), spread(m.cz)}};
   std::mt19937_64 rng(1);
   std::vector<std::array<double, 3>> points(gradients + values);
-  for(auto& p : points)
-    for(int d = 0; d < 3; ++d)
-      p[std::size_t(d)] = std::uniform_real_distribution<double>(lo[std::size_t(d)], hi[std::size_t(d)])(rng);
+  for(auto& p : points) p = {{axis[0](rng), axis[1](rng), axis[2](rng)}};
   std::vector<double> out(points.size());
   t = std::chrono::steady_clock::now();
   VI::internal::parallel_for_ranges(points.size(), 64, [&](std::size_t b, std::size_t e) {
-    for(std::size_t i = b; i < e; ++i) {
-      const auto& p = points[i];
-      out[i] = i < gradients ? VI::internal::cubic_sum_and_gradient(view, p[0], p[1], p[2]).gx : value(p[0], p[1], p[2]);
-    }
+    for(std::size_t i = b; i < e; ++i) out[i] = i < gradients ? f(points[i]).gx : f.value(points[i]);
   });
   const double measure_s = seconds_since(t);
   double checksum = 0;  // keeps the evaluations from being optimized away

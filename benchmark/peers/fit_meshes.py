@@ -153,8 +153,10 @@ def main():
             cells = [side_by_side(x) for x in (base, ours)]
             ratio = (f"{fit_seconds(rep) / fit_seconds(base[0]):.2f}" if not isinstance(base, str) and fit_seconds(base[0]) > 0
                      else "?")
-            floor = floor_seconds(a, stem) if a.floor else None
-            tail = (f" | {floor:.1f} | {fit_seconds(rep) / floor:.1f}" if floor else " | ? | ?") if a.floor else ""
+            tail = ""
+            if a.floor:
+                floor = floor_seconds(a, stem)
+                tail = f" | {floor:.1f} | {fit_seconds(rep) / floor:.1f}" if floor else " | ? | ?"
             baseline_rows.append(f"| {name} | {cells[0]} | {cells[1]} | {ratio}{tail} |")
             print(baseline_rows[-1], file=sys.stderr, flush=True)
         if a.poisson or a.openvdb:
@@ -183,9 +185,10 @@ def main():
     if baseline_rows:
         one = "fit s | centres | rounds | checks | H in→out % | H out→in % | Euler in / out"
         print()
-        floor_head = " floor s | fit / floor |" if a.floor else ""
-        print(f"| mesh | baseline: {one} | this: {one} | fit time this / baseline |{floor_head}")
-        print("|" + "---|" * (18 if a.floor else 16))
+        head = f"| mesh | baseline: {one} | this: {one} | fit time this / baseline |"
+        head += " floor s | fit / floor |" if a.floor else ""
+        print(head)
+        print("|" + "---|" * (head.count("|") - 1))
         for r in baseline_rows:
             print(r)
 

@@ -287,6 +287,10 @@ void mesh_implicit_surface(const Function& user_function, const std::array<doubl
 
 
 namespace internal {
+// The facet distance a fitted model is meshed at by default (its units; 0 if not from a fit): a
+// quarter of its tolerance, so that the mesh honours the tolerance.
+inline double default_facet_distance(const Cubic_rbf_model& m) { return 0.25 * m.tolerance * m.scale; }
+
 // The defaults of a function: a fitted one's facet distance comes from its tolerance.
 template <class F>
 Surface_meshing_options fitted_options(const F&, const Surface_meshing_options& options)
@@ -297,7 +301,7 @@ template <class Gt>
 Surface_meshing_options fitted_options(const Variational_implicit_function_3<Gt>& f, Surface_meshing_options options)
 {
   const auto& m = f.model();
-  if(options.facet_distance() <= 0 && m.tolerance > 0) options.facet_distance(0.25 * m.tolerance * m.scale);
+  if(options.facet_distance() <= 0 && m.tolerance > 0) options.facet_distance(default_facet_distance(m));
   return options;
 }
 template <class F>
