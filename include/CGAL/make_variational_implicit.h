@@ -46,21 +46,7 @@ inline void mesh_zero_set_for_check(const Cubic_rbf_model& model, std::vector<st
   const Variational_implicit_function_3<K> f(model, Evaluation_options().force_far_field(true));
   Mesh mesh;
   mesh_implicit_surface(f, mesh, Surface_meshing_options().cancel_flag(cancel));
-  points.clear();
-  triangles.clear();
-  std::vector<std::size_t> index(mesh.number_of_vertices() + mesh.number_of_removed_vertices());
-  for(Mesh::Vertex_index v : mesh.vertices()) {
-    index[std::size_t(v)] = points.size();
-    const K::Point_3& p = mesh.point(v);
-    points.push_back({{p.x(), p.y(), p.z()}});
-  }
-  for(Mesh::Face_index fc : mesh.faces()) {
-    std::array<std::size_t, 3> t{{0, 0, 0}};
-    int k = 0;
-    for(Mesh::Vertex_index v : vertices_around_face(mesh.halfedge(fc), mesh))
-      if(k < 3) t[std::size_t(k++)] = index[std::size_t(v)];
-    if(k == 3) triangles.push_back(t);
-  }
+  triangle_arrays(mesh, points, triangles);
 }
 
 } // namespace internal

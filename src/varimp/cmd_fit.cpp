@@ -2,7 +2,7 @@
 // varimp fit MESH -o MODEL.vif: a mesh to a variational implicit function (Yngve & Turk 2002).
 #include "cli.h"
 #include "command.h"
-#include "json.h"
+#include "fitting_report_json.h"
 #include "mesh_output.h"
 #include "oracle_flags.h"
 #include "output_file.h"
@@ -60,14 +60,6 @@ void install_stop_handlers()
 // The exit codes (see `varimp --help`).
 constexpr int exit_not_converged = 3, exit_empty = 4;
 
-// How a fit ended, as the report's "outcome" says it.
-const char* outcome_of(const VI::Fitting_report& r, bool interrupted)
-{
-  if(interrupted) return "interrupted";
-  if(!r.encloses_volume) return "empty";
-  return r.converged ? "converged" : "not_converged";
-}
-
 // The largest extent of a part of the input (its bounding box's diagonal), a fraction of the input's
 // diagonal: what the tolerance and the offset must stay well below for the fit to enclose it.
 template <class Oracle>
@@ -103,14 +95,7 @@ std::string why_empty(const Oracle& oracle, const VI::Fitting_options& o)
   return s.str();
 }
 
-// What `--mesh` wrote: its size, how far its farthest vertex lies from the input (a fraction of the
-// diagonal; caps over the input's holes included), and whether it is the mesh check's own mesh.
-struct Written_mesh
-{
-  std::size_t vertices = 0, faces = 0;
-  double max_distance = 0, seconds = 0;
-  bool checked = false;
-};
+using varimp::Written_mesh;
 
 template <class Oracle>
 double largest_distance_to(const Oracle& oracle, const varimp::Mesh& mesh)
@@ -127,58 +112,9 @@ double largest_distance_to(const Oracle& oracle, const varimp::Mesh& mesh)
 void write_report(const std::string& path, const VI::Fitting_report& r, const char* outcome, const Written_mesh* mesh,
                   double total_seconds)
 {
-  using varimp::json_number;
-  using varimp::json_string;
   varimp::write_atomically(path, [&](const std::string& tmp) {
     std::ofstream os(tmp);
-    const auto& in = r.input;
-    os << "{\n  \"input\": {\"vertices\": " << in.vertices << ", \"faces\": " << in.faces
-       << ", \"closed\": " << (in.closed ? "true" : "false") << ", \"components\": " << in.components
-       << ", \"boundary_loops\": " << in.boundary_loops << ", \"non_manifold_edges\": " << in.non_manifold_edges
-       << ", \"orientation\": " << json_string(VI::to_string(in.orientation)) << ", \"cavities\": " << in.cavities
-       << ", \"diagonal\": " << json_number(r.diagonal) << "},\n  \"orientation_handling\": "
-       << json_string(VI::to_string(r.orientation)) << ",\n  \"parts\": [";
-    for(std::size_t i = 0; i < r.parts.size(); ++i) {
-      const auto& p = r.parts[i];
-      os << (i ? ",\n    " : "\n    ") << "{\"part\": " << i << ", \"component\": " << p.component << ", \"faces\": " << p.faces
-         << ", \"closed\": " << (p.closed ? "true" : "false") << ", \"depth\": " << p.depth << ", \"crossings\": " << p.crossings
-         << ", \"turned\": " << (p.turned ? "true" : "false") << ", \"reason\": " << json_string(p.reason) << "}";
-    }
-    os << "\n  ],\n  \"warnings\": [";
-    for(std::size_t i = 0; i < r.warnings.size(); ++i) os << (i ? ", " : "") << json_string(r.warnings[i]);
-    os << "],\n  \"iterations\": [";
-    for(std::size_t i = 0; i < r.iterations.size(); ++i) {
-      const auto& it = r.iterations[i];
-      os << (i ? ",\n    " : "\n    ") << "{\"iteration\": " << it.iteration << ", \"centers\": " << it.centers
-         << ", \"max_error\": " << json_number(it.max_error)
-         << ", \"max_surface_error\": " << json_number(it.max_surface_error)
-         << ", \"max_zero_set_error\": " << json_number(it.max_zero_set_error) << ", \"mean_error\": " << json_number(it.mean_error)
-         << ", \"sign_errors\": " << it.sign_errors << ", \"solver_iterations\": " << it.solver_iterations
-         << ", \"interpolation_residual\": " << json_number(it.interpolation_residual)
-         << ", \"mesh_checked\": " << (it.mesh_checked ? "true" : "false")
-         << ", \"seconds\": " << json_number(it.seconds) << "}";
-    }
-    os << "\n  ],\n  \"centers\": " << r.centers << ",\n  \"max_error\": " << json_number(r.max_error)
-       << ",\n  \"mean_error\": " << json_number(r.mean_error) << ",\n  \"sign_errors\": " << r.sign_errors
-       << ",\n  \"converged\": " << (r.converged ? "true" : "false")
-       << ",\n  \"stop_reason\": " << json_string(r.stop_reason) << ",\n  \"outcome\": " << json_string(outcome)
-       << ",\n  \"encloses_volume\": " << (r.encloses_volume ? "true" : "false")
-       << ",\n  \"mesh_checks\": " << r.mesh_checks;
-    if(mesh)
-      os << ",\n  \"mesh\": {\"vertices\": " << mesh->vertices << ", \"faces\": " << mesh->faces
-         << ", \"max_distance\": " << json_number(mesh->max_distance)
-         << ", \"checked_mesh\": " << (mesh->checked ? "true" : "false") << "}";
-    os
-       << ",\n  \"dropped_offsets\": " << r.dropped_offsets << ",\n  \"inner_triangles\": " << r.inner_triangles
-       << ",\n  \"worst\": [";
-    for(std::size_t i = 0; i < r.worst.size(); ++i)
-      os << (i ? ", " : "") << "{\"x\": " << json_number(r.worst[i].point[0]) << ", \"y\": " << json_number(r.worst[i].point[1])
-         << ", \"z\": " << json_number(r.worst[i].point[2]) << ", \"error\": " << json_number(r.worst[i].error) << "}";
-    os << "]"
-       << ",\n  \"seconds\": {\"oracle\": " << json_number(r.seconds_oracle) << ", \"solve\": " << json_number(r.seconds_solve)
-       << ", \"evaluate\": " << json_number(r.seconds_evaluate) << ", \"mesh_check\": " << json_number(r.seconds_mesh_check)
-       << ", \"mesh\": " << json_number(mesh ? mesh->seconds : 0.0)
-       << ", \"total\": " << json_number(total_seconds) << "}\n}\n";
+    varimp::write_report_json(os, r, outcome, mesh, total_seconds);
     if(!os) throw VI::IO_error("cannot write report '" + path + "'");
   });
 }
@@ -335,7 +271,7 @@ int run(const std::vector<std::string>& args)
     varimp::write_png(montage, varimp::montage(tiles, shown > 4 ? 3 : int(shown)));
   }
   const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  const char* outcome = outcome_of(report, interrupted);
+  const char* outcome = varimp::outcome_of(report, interrupted);
   if(a.has("--report")) write_report(a.text("--report"), report, outcome, mesh_written ? &written : nullptr, total);
   if(!quiet && report.encloses_volume)
     std::cerr << (report.converged ? "converged" : "not converged (" + report.stop_reason + ")") << ": " << report.centers

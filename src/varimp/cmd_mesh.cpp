@@ -33,10 +33,7 @@ int run(const std::vector<std::string>& args)
   const VI::internal::Thread_limit limit(int(a.integer("--threads", 0)));
   VI::Cubic_rbf_model model = VI::read_VIF<varimp::Kernel>(a.positional()[0]).model();
   VI::Surface_meshing_options o = varimp::meshing_options(a, model.scale);
-  // Evaluated as finely as the facet distance needs.
-  const double distance = o.facet_distance() > 0 ? o.facet_distance() : VI::internal::default_facet_distance(model);
-  const double relative_distance = distance / model.scale;
-  const CGAL::Variational_implicit_function_3<varimp::Kernel> f(std::move(model), VI::meshing_evaluation_options(relative_distance));
+  const CGAL::Variational_implicit_function_3<varimp::Kernel> f = VI::internal::meshing_function<varimp::Kernel>(std::move(model), o);
   if(a.has("--cell-size")) {
     o.cell_size(a.real("--cell-size", 0) * f.model().scale);
     if(!(o.cell_size() > 0)) throw varimp::Usage_error("--cell-size must be positive");

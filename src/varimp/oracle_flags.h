@@ -31,9 +31,8 @@ inline CGAL::Variational_implicit_3::Mesh_oracle_options oracle_options(const Ar
   VI::Mesh_oracle_options o;
   if(!a.has(orientation_flag())) return o;
   const std::string mode = a.text(orientation_flag());
-  for(VI::Orientation_handling m : {VI::Orientation_handling::nesting, VI::Orientation_handling::per_component,
-                                    VI::Orientation_handling::global, VI::Orientation_handling::as_given})
-    if(mode == VI::to_string(m)) return o.orientation(m);
+  VI::Orientation_handling m;
+  if(VI::orientation_from_string(mode, m)) return o.orientation(m);
   throw Usage_error("--orientation takes nesting, per-component, global or as-given, not '" + mode + "'");
 }
 

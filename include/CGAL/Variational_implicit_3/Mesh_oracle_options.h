@@ -9,6 +9,7 @@
 #define CGAL_VARIATIONAL_IMPLICIT_3_MESH_ORACLE_OPTIONS_H
 
 #include <cstddef>
+#include <initializer_list>
 #include <string>
 
 namespace CGAL {
@@ -52,6 +53,19 @@ inline const char* to_string(Orientation_handling o)
     case Orientation_handling::per_component: return "per-component";
     default: return "nesting";
   }
+}
+
+/// \ingroup PkgVariationalImplicit3Ref
+/// The mode `name` spells (as `to_string()` does) in `mode`; false, `mode` untouched, if it spells none.
+inline bool orientation_from_string(const std::string& name, Orientation_handling& mode)
+{
+  for(Orientation_handling m : {Orientation_handling::nesting, Orientation_handling::per_component,
+                                Orientation_handling::global, Orientation_handling::as_given})
+    if(name == to_string(m)) {
+      mode = m;
+      return true;
+    }
+  return false;
 }
 
 /// \ingroup PkgVariationalImplicit3Ref

@@ -19,6 +19,7 @@
 #include <CGAL/IO/facets_in_complex_2_to_triangle_mesh.h>
 #include <CGAL/Implicit_surface_3.h>
 #include <CGAL/Polygon_mesh_processing/orientation.h>
+#include <CGAL/Surface_mesh/Surface_mesh_fwd.h>
 #include <CGAL/Surface_mesh_default_criteria_3.h>
 #include <CGAL/Robust_circumcenter_traits_3.h>
 #include <CGAL/Surface_mesh_cell_base_3.h>
@@ -291,6 +292,17 @@ namespace internal {
 // quarter of its tolerance, so that the mesh honours the tolerance.
 inline double default_facet_distance(const Cubic_rbf_model& m) { return 0.25 * m.tolerance * m.scale; }
 
+// A model evaluated as finely as meshing it with `options` needs: the far field from the first call
+// at `meshing_evaluation_options()` of the facet distance asked for, or of the default one. What
+// `varimp mesh` and the Python module's `Function.mesh()` mesh.
+template <class Gt>
+Variational_implicit_function_3<Gt> meshing_function(Cubic_rbf_model model, const Surface_meshing_options& options)
+{
+  const double distance = options.facet_distance() > 0 ? options.facet_distance() : default_facet_distance(model);
+  const double relative_distance = distance / model.scale;
+  return Variational_implicit_function_3<Gt>(std::move(model), meshing_evaluation_options(relative_distance));
+}
+
 // The defaults of a function: a fitted one's facet distance comes from its tolerance.
 template <class F>
 Surface_meshing_options fitted_options(const F&, const Surface_meshing_options& options)
@@ -304,6 +316,29 @@ Surface_meshing_options fitted_options(const Variational_implicit_function_3<Gt>
   if(options.facet_distance() <= 0 && m.tolerance > 0) options.facet_distance(default_facet_distance(m));
   return options;
 }
+// A surface mesh as plain arrays: its points (in vertex order) and its triangles as indices into
+// them (faces that are not triangles are skipped).
+template <class P>
+void triangle_arrays(const CGAL::Surface_mesh<P>& mesh, std::vector<std::array<double, 3>>& points,
+                     std::vector<std::array<std::size_t, 3>>& triangles)
+{
+  points.clear();
+  triangles.clear();
+  std::vector<std::size_t> index(mesh.number_of_vertices() + mesh.number_of_removed_vertices());
+  for(const auto v : mesh.vertices()) {
+    index[std::size_t(v)] = points.size();
+    const P& p = mesh.point(v);
+    points.push_back({{CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())}});
+  }
+  for(const auto fc : mesh.faces()) {
+    std::array<std::size_t, 3> t{{0, 0, 0}};
+    int k = 0;
+    for(const auto v : vertices_around_face(mesh.halfedge(fc), mesh))
+      if(k++ < 3) t[std::size_t(k - 1)] = index[std::size_t(v)];
+    if(k == 3) triangles.push_back(t);
+  }
+}
+
 template <class F>
 std::array<double, 3> sphere_centre(const F& f)
 {

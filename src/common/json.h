@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// A minimal JSON writer for the tool's reports (objects, arrays, numbers, strings, booleans).
+// A minimal JSON writer for the reports of the tool and the Python module (objects, arrays, numbers, strings, booleans).
 #ifndef VARIMP_JSON_H
 #define VARIMP_JSON_H
 
