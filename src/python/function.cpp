@@ -309,6 +309,20 @@ default with CGAL 5) or "mesh3" (the boundary of a Mesh_3 volume mesh); facet_di
 are fractions of the diagonal (0: the defaults, a quarter of the fit's tolerance and 1/50 of the
 bounding sphere's diameter); angle the lowest facet angle in degrees. Ctrl-C stops it
 (KeyboardInterrupt). ValueError if the mesher finds no surface or the criteria are out of range.)")
+      .def("volume_mesh", &volume_mesh_function, py::kw_only(), py::arg("facet_distance") = 0.0,
+           py::arg("facet_size") = 0.0, py::arg("angle") = 30.0, py::arg("cell_size") = 0.0,
+           py::arg("cell_radius_edge_ratio") = 3.0, py::arg("threads") = 0,
+           R"(Mesh_3's tetrahedral mesh of the inside (f < 0): (vertices, tetrahedra).
+
+Returns (vertices (n, 3) float64, tetrahedra (t, 4) int64), as `varimp mesh --volume`: facet criteria as
+mesh(), cell_size a fraction of the diagonal (0: the facet size), cell_radius_edge_ratio at least 2.
+Ctrl-C stops it (KeyboardInterrupt); ValueError for criteria out of range or a function with no inside.)")
+      .def("__or__", [](const Function& a, const Function& b) { return combined(VI::Csg_operation::union_, a, b, 0); },
+           py::arg("other"), "f | g: union(f, g).")
+      .def("__and__", [](const Function& a, const Function& b) { return combined(VI::Csg_operation::intersection, a, b, 0); },
+           py::arg("other"), "f & g: intersection(f, g).")
+      .def("__sub__", [](const Function& a, const Function& b) { return combined(VI::Csg_operation::difference, a, b, 0); },
+           py::arg("other"), "f - g: difference(f, g).")
       .def("__repr__", [](const Function& f) {
         if(!f.fitted()) return std::string("<variational_implicit.Function: composite>");
         return "<variational_implicit.Function: " + std::to_string(f.fitted()->number_of_centers()) + " centres>";

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The Python module's Function.mesh(): the zero set by Surface_mesher or Mesh_3, as `varimp mesh`
-// (and `varimp csg`) mesh it. Apart from the rest: it is the one translation unit that parses Mesh_3.
+// The Python module's Function.mesh() and volume_mesh(): the zero set by Surface_mesher or Mesh_3,
+// and Mesh_3's tetrahedra of the inside, as `varimp mesh` (and `varimp csg`) mesh them. Apart from the rest: it is the one translation unit that parses Mesh_3.
 #include "python_function.h"
 #include "run_interruptible.h"
 
@@ -9,6 +9,7 @@
 #include <CGAL/Variational_implicit_3/mesh_implicit.h>
 
 #include <atomic>
+#include <map>
 #include <cmath>
 #include <string>
 
@@ -42,6 +43,18 @@ double checked_length(double relative, const char* what)
   return relative;
 }
 
+// The facet criteria, relative lengths made the function's (as the tool's flags are).
+VI::Surface_meshing_options meshing_options(const Function& f, double facet_distance, double facet_size, double angle)
+{
+  VI::Surface_meshing_options o;
+  o.angle(angle);
+  if(checked_length(facet_distance, "facet_distance") > 0) o.facet_distance(facet_distance * f.diagonal());
+  if(checked_length(facet_size, "facet_size") > 0) o.facet_size(facet_size * f.diagonal());
+  // A composite's default facet distance is a quarter of its coarser operand's tolerance, as for one model.
+  if(!f.fitted() && o.facet_distance() <= 0 && f.tolerance_length() > 0) o.facet_distance(0.25 * f.tolerance_length());
+  return o;
+}
+
 } // namespace
 
 const char* default_mesher_name()
@@ -49,17 +62,67 @@ const char* default_mesher_name()
   return VI::default_implicit_mesher == VI::Implicit_mesher::mesh_3 ? "mesh3" : "surface";
 }
 
+namespace {
+
+struct Volume_arrays
+{
+  std::vector<std::array<double, 3>> points;
+  std::vector<std::array<std::size_t, 4>> tetrahedra;
+};
+
+// The complex's tetrahedra (those inside) and the vertices they use, numbered in order of use.
+Volume_arrays volume_arrays(const VI::Implicit_c3t3& c3t3)
+{
+  Volume_arrays a;
+  std::map<VI::Implicit_c3t3::Vertex_handle, std::size_t> index;
+  for(auto c = c3t3.cells_in_complex_begin(); c != c3t3.cells_in_complex_end(); ++c) {
+    std::array<std::size_t, 4> t;
+    for(int k = 0; k < 4; ++k) {
+      const auto v = c->vertex(k);
+      const auto found = index.emplace(v, a.points.size());
+      if(found.second) {
+        const auto p = c3t3.triangulation().point(v);
+        a.points.push_back({{CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())}});
+      }
+      t[std::size_t(k)] = found.first->second;
+    }
+    a.tetrahedra.push_back(t);
+  }
+  return a;
+}
+
+} // namespace
+
+py::tuple volume_mesh_function(const Function& f, double facet_distance, double facet_size, double angle, double cell_size,
+                               double cell_radius_edge_ratio, int threads)
+{
+  if(threads < 0) throw py::value_error("threads must not be negative");
+  VI::Surface_meshing_options o = meshing_options(f, facet_distance, facet_size, angle);
+  if(checked_length(cell_size, "cell_size") > 0) o.cell_size(cell_size * f.diagonal());
+  o.cell_radius_edge_ratio(cell_radius_edge_ratio);
+  std::atomic<bool> cancel{false};
+  o.cancel_flag(&cancel);
+  const Volume_arrays a = run_interruptible(cancel, [&] {
+    const VI::internal::Thread_limit limit(threads);
+    if(const Fitted* fitted = f.fitted())
+      return volume_arrays(VI::make_implicit_mesh_3(VI::internal::meshing_function<K>(fitted->model(), o), o));
+    return volume_arrays(VI::make_implicit_mesh_3(f.implicit(), o));
+  });
+  py::array_t<double> v({py::ssize_t(a.points.size()), py::ssize_t(3)});
+  py::array_t<std::int64_t> t({py::ssize_t(a.tetrahedra.size()), py::ssize_t(4)});
+  for(std::size_t i = 0; i < a.points.size(); ++i)
+    for(int k = 0; k < 3; ++k) v.mutable_at(i, k) = a.points[i][std::size_t(k)];
+  for(std::size_t i = 0; i < a.tetrahedra.size(); ++i)
+    for(int k = 0; k < 4; ++k) t.mutable_at(i, k) = std::int64_t(a.tetrahedra[i][std::size_t(k)]);
+  return py::make_tuple(v, t);
+}
+
 py::tuple mesh_function(const Function& f, const std::string& mesher, double facet_distance, double facet_size,
                         double angle, int threads)
 {
   if(mesher != "surface" && mesher != "mesh3") throw py::value_error("mesher takes \"surface\" or \"mesh3\", not \"" + mesher + "\"");
   if(threads < 0) throw py::value_error("threads must not be negative");
-  VI::Surface_meshing_options o;
-  o.angle(angle);
-  if(checked_length(facet_distance, "facet_distance") > 0) o.facet_distance(facet_distance * f.diagonal());
-  if(checked_length(facet_size, "facet_size") > 0) o.facet_size(facet_size * f.diagonal());
-  // A composite's default facet distance is a quarter of its coarser operand's tolerance, as for one model.
-  if(!f.fitted() && o.facet_distance() <= 0 && f.tolerance_length() > 0) o.facet_distance(0.25 * f.tolerance_length());
+  VI::Surface_meshing_options o = meshing_options(f, facet_distance, facet_size, angle);
   std::atomic<bool> cancel{false};
   o.cancel_flag(&cancel);
   const Mesh_arrays a = run_interruptible(cancel, [&] {

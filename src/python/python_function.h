@@ -90,6 +90,9 @@ const char* default_mesher_name();
 /// `f.mesh(...)`: the zero set by Surface_mesher or Mesh_3 (mesh.cpp).
 py::tuple mesh_function(const Function& f, const std::string& mesher, double facet_distance, double facet_size,
                         double angle, int threads);
+/// `f.volume_mesh(...)`: Mesh_3's tetrahedra of the inside (mesh.cpp).
+py::tuple volume_mesh_function(const Function& f, double facet_distance, double facet_size, double angle, double cell_size,
+                               double cell_radius_edge_ratio, int threads);
 
 } // namespace varimp_python
 

@@ -111,6 +111,8 @@ def test_meshing_csg_and_morph(sphere_fit):
     assert inside["union"].tolist() == [True, True, True, False]
     assert inside["intersection"].tolist() == [False, True, False, False]
     assert inside["difference"].tolist() == [True, False, False, False]
+    for sugar, name in ((f | g, "union"), (f & g, "intersection"), (f - g, "difference")):
+        assert ((sugar(probe) < 0) == inside[name]).all()
     assert np.allclose(vi.morph(f, g, 0.25)(probe), 0.75 * f(probe) + 0.25 * g(probe), atol=1e-12)
     blend = vi.blend(f, g, 0.05)
     assert np.all(blend(probe) <= vi.union(f, g)(probe) + 1e-12)
@@ -120,6 +122,22 @@ def test_meshing_csg_and_morph(sphere_fit):
         blend.gradient([0.0, 0.0, 0.0])
     with pytest.raises(TypeError, match="CSG or morph result"):
         blend.save("never.vif")
+
+
+def test_volume_mesh(sphere_fit):
+    f, report = sphere_fit
+    vertices, tetrahedra = f.volume_mesh(facet_size=0.05, cell_size=0.05)
+    assert vertices.dtype == np.float64 and tetrahedra.dtype == np.int64 and tetrahedra.shape[1] == 4
+    assert tetrahedra.min() == 0 and tetrahedra.max() == len(vertices) - 1  # every vertex used
+    a, b, c, d = (vertices[tetrahedra[:, k]] for k in range(4))
+    volumes = np.einsum("ij,ij->i", b - a, np.cross(c - a, d - a)) / 6
+    assert np.all(volumes > 0)  # positively oriented, none flat
+    # The inside of the fit of an icosphere of volume 4.05 (the unit ball's is 4.19), within the fit's
+    # 1e-2 of the diagonal over an area of 12.5.
+    assert abs(volumes.sum() - 4.05) < 12.5 * 1e-2 * report["input"]["diagonal"]
+    assert np.linalg.norm(vertices, axis=1).max() < 1 + 1e-2 * report["input"]["diagonal"]
+    with pytest.raises(ValueError, match="cell_size"):
+        f.volume_mesh(cell_size=-1)
 
 
 def test_sign_is_the_oracle():
