@@ -9,7 +9,7 @@
 #include <CGAL/Subdivision_method_3/subdivision_methods_3.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/Variational_implicit_3/Implicit_csg.h>
-#include <CGAL/Variational_implicit_3/mesh_implicit.h>
+#include <CGAL/Variational_implicit_3/mesh_implicit_surface.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 #include <CGAL/boost/graph/generators.h>
 #include <CGAL/make_variational_implicit.h>

@@ -7,7 +7,7 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/distance.h>
 #include <CGAL/Surface_mesh.h>
-#include <CGAL/Variational_implicit_3/mesh_implicit.h>
+#include <CGAL/Variational_implicit_3/mesh_implicit_surface.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 #include <CGAL/make_variational_implicit.h>
 

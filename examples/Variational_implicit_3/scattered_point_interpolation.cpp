@@ -7,7 +7,7 @@
 // the normal (values -d / +d). Checks that f interpolates every value and meshes to a closed surface.
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
-#include <CGAL/Variational_implicit_3/mesh_implicit.h>
+#include <CGAL/Variational_implicit_3/mesh_implicit_surface.h>
 #include <CGAL/Variational_implicit_function_3.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 

@@ -59,9 +59,13 @@ Mesh_input mesh_input(const py::object& mesh, const py::object& faces)
 // The oracle the input describes; a file is read as `varimp fit` reads it.
 Oracle make_oracle(const Mesh_input& in, const VI::Mesh_oracle_options& options, const VI::Fitting_options* fitting)
 {
-  if(!in.path) return Oracle(in.points, in.polygons, options);
+  // A fit's memory estimate is checked before the oracle takes the memory.
+  if(!in.path) {
+    if(fitting) VI::internal::check_fitting_options(*fitting, in.polygons.size());
+    return Oracle(in.points, in.polygons, options);
+  }
   const VI::Triangle_soup<K> soup = VI::read_triangle_soup<K>(*in.path);
-  if(fitting) VI::internal::check_fitting_options(*fitting, soup.triangles.size());  // before the oracle takes the memory
+  if(fitting) VI::internal::check_fitting_options(*fitting, soup.triangles.size());
   return Oracle(soup, options);
 }
 
@@ -94,7 +98,10 @@ py::tuple fit(const py::object& mesh, const py::object& faces, double tolerance,
         std::ostringstream s;
         varimp::write_iteration_json(s, it);
         const py::object answer = callback(json_value(s.str()));
-        return answer.is_none() || answer.cast<bool>();
+        if(answer.is_none()) return true;  // None, or anything true, goes on
+        const int go = PyObject_IsTrue(answer.ptr());
+        if(go < 0) throw py::error_already_set();
+        return go == 1;
       } catch(...) {
         callback_error = std::current_exception();
         return false;

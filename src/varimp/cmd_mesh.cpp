@@ -7,6 +7,7 @@
 #include "mesh_output.h"
 
 #include <CGAL/IO/File_medit.h>
+#include <CGAL/Variational_implicit_3/mesh_implicit.h>
 #include <CGAL/Variational_implicit_3/IO.h>
 
 #include <fstream>

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Meshing a model for the tool (fit --mesh, mesh) and writing the result safely.
+// Meshing a model for the tool (fit --mesh, csg, render; Surface_mesher only: `mesh` adds Mesh_3) and
+// writing the result safely.
 #ifndef VARIMP_MESH_OUTPUT_H
 #define VARIMP_MESH_OUTPUT_H
 
@@ -7,7 +8,7 @@
 #include "output_file.h"
 
 #include <CGAL/Surface_mesh.h>
-#include <CGAL/Variational_implicit_3/mesh_implicit.h>
+#include <CGAL/Variational_implicit_3/mesh_implicit_surface.h>
 #include <CGAL/Variational_implicit_function_3.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 #include <CGAL/Variational_implicit_3/internal/mesh_file_checks.h>

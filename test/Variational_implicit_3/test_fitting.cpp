@@ -4,7 +4,7 @@
 #include "shapes.h"
 
 #include <CGAL/Surface_mesh.h>
-#include <CGAL/Variational_implicit_3/mesh_implicit.h>
+#include <CGAL/Variational_implicit_3/mesh_implicit_surface.h>
 #include <CGAL/make_variational_implicit.h>
 #include <CGAL/Polygon_mesh_processing/connected_components.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>

@@ -66,6 +66,8 @@ def test_callback_sees_every_iteration_and_can_stop():
     assert seen[-1]["centers"] == report["centers"]
     _, report = vi.fit(v, f, tolerance=1e-4, callback=lambda it: it["iteration"] < 2)
     assert report["stop_reason"] == "callback" and len(report["iterations"]) == 2
+    _, report = vi.fit(v, f, tolerance=1e-4, callback=lambda it: [] if it["iteration"] == 3 else "go on")  # truthiness
+    assert report["stop_reason"] == "callback" and len(report["iterations"]) == 3
 
     class Stop(Exception):
         pass
