@@ -130,19 +130,6 @@ py::array read_only_view(const std::shared_ptr<const std::vector<double>>& data,
   return a;
 }
 
-py::tuple mesh_arrays(const std::vector<std::array<double, 3>>& points, const std::vector<std::array<std::size_t, 3>>& faces)
-{
-  py::array_t<double> v({py::ssize_t(points.size()), py::ssize_t(3)});
-  py::array_t<std::int64_t> f({py::ssize_t(faces.size()), py::ssize_t(3)});
-  double* vd = v.mutable_data();
-  std::int64_t* fd = f.mutable_data();
-  for(std::size_t i = 0; i < points.size(); ++i)
-    for(int a = 0; a < 3; ++a) vd[3 * i + a] = points[i][a];
-  for(std::size_t i = 0; i < faces.size(); ++i)
-    for(int a = 0; a < 3; ++a) fd[3 * i + a] = std::int64_t(faces[i][a]);
-  return py::make_tuple(v, f);
-}
-
 namespace {
 
 typedef py::array_t<double, py::array::c_style | py::array::forcecast> Points_array;

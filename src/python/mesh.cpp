@@ -108,13 +108,7 @@ py::tuple volume_mesh_function(const Function& f, double facet_distance, double 
       return volume_arrays(VI::make_implicit_mesh_3(VI::internal::meshing_function<K>(fitted->model(), o), o));
     return volume_arrays(VI::make_implicit_mesh_3(f.implicit(), o));
   });
-  py::array_t<double> v({py::ssize_t(a.points.size()), py::ssize_t(3)});
-  py::array_t<std::int64_t> t({py::ssize_t(a.tetrahedra.size()), py::ssize_t(4)});
-  for(std::size_t i = 0; i < a.points.size(); ++i)
-    for(int k = 0; k < 3; ++k) v.mutable_at(i, k) = a.points[i][std::size_t(k)];
-  for(std::size_t i = 0; i < a.tetrahedra.size(); ++i)
-    for(int k = 0; k < 4; ++k) t.mutable_at(i, k) = std::int64_t(a.tetrahedra[i][std::size_t(k)]);
-  return py::make_tuple(v, t);
+  return py::make_tuple(rows_array<double>(a.points), rows_array<std::int64_t>(a.tetrahedra));
 }
 
 py::tuple mesh_function(const Function& f, const std::string& mesher, double facet_distance, double facet_size,
@@ -131,7 +125,7 @@ py::tuple mesh_function(const Function& f, const std::string& mesher, double fac
       return mesh_of(VI::internal::meshing_function<K>(fitted->model(), o), mesher == "mesh3", o);
     return mesh_of(f.implicit(), mesher == "mesh3", o);
   });
-  return mesh_arrays(a.points, a.triangles);
+  return py::make_tuple(rows_array<double>(a.points), rows_array<std::int64_t>(a.triangles));
 }
 
 } // namespace varimp_python

@@ -11,6 +11,8 @@
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 
+#include <array>
+#include <cstddef>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -79,8 +81,16 @@ std::vector<std::vector<std::size_t>> to_polygons(const py::object& faces);
 /// A read-only 1-D or 2-D float array viewing `data`, which it keeps alive.
 py::array read_only_view(const std::shared_ptr<const std::vector<double>>& data, std::size_t columns);
 
-/// A mesh's (vertices (n, 3) float64, faces (m, 3) int64) for Python.
-py::tuple mesh_arrays(const std::vector<std::array<double, 3>>& points, const std::vector<std::array<std::size_t, 3>>& faces);
+/// Rows of N numbers (mesh vertices, triangles, tetrahedra) as an (n, N) array of T.
+template <class T, class S, std::size_t N>
+py::array_t<T> rows_array(const std::vector<std::array<S, N>>& rows)
+{
+  py::array_t<T> a({py::ssize_t(rows.size()), py::ssize_t(N)});
+  T* d = a.mutable_data();
+  for(std::size_t i = 0; i < rows.size(); ++i)
+    for(std::size_t k = 0; k < N; ++k) d[N * i + k] = T(rows[i][k]);
+  return a;
+}
 
 // The parts of the module, each in its own translation unit (CGAL's meshers and the fitter are heavy).
 void bind_function(py::module_& m);
