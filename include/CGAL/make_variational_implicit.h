@@ -33,19 +33,18 @@ struct Is_mesh_oracle : std::false_type {};
 template <class M, class G>
 struct Is_mesh_oracle<Mesh_oracle_3<M, G>> : std::true_type {};
 
-// The fit's mesh check meshes as `mesh_implicit_surface()` does by default, so that a converged fit
-// is judged on the very mesh a user extracts (and `varimp fit --mesh` can reuse it). Meshing asks
-// millions of values: the far field pays for itself from the first call. At the default bound, not
-// `meshing_evaluation_options()`'s: the check passes or fails by the mesh's farthest vertex, and a
-// bound of 1e-5 moves it by as much (spot: failed at 0.1015% where 1e-7 passed, one check more).
+// The fit's mesh check meshes as `varimp mesh` and `mesh_implicit_surface()` of `meshing_function()`
+// do by default, so that a converged fit is judged on the mesh a user extracts (and `varimp fit
+// --mesh` can reuse it): the far field from the first call, at a 25th of the facet distance.
 inline void mesh_zero_set_for_check(const Cubic_rbf_model& model, std::vector<std::array<double, 3>>& points,
                                     std::vector<std::array<std::size_t, 3>>& triangles, const std::atomic<bool>* cancel)
 {
   typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
   typedef CGAL::Surface_mesh<K::Point_3> Mesh;
-  const Variational_implicit_function_3<K> f(model, Evaluation_options().force_far_field(true));
+  const Surface_meshing_options options = Surface_meshing_options().cancel_flag(cancel);
+  const Variational_implicit_function_3<K> f = meshing_function<K>(model, options);
   Mesh mesh;
-  mesh_implicit_surface(f, mesh, Surface_meshing_options().cancel_flag(cancel));
+  mesh_implicit_surface(f, mesh, options);
   triangle_arrays(mesh, points, triangles);
 }
 

@@ -28,7 +28,7 @@ struct Fitting_iteration
   std::size_t centers = 0;      ///< centres of the function measured
   double max_error = 0;         ///< the larger of the two below: a two-sided (Hausdorff) estimate, relative to the diagonal
   double max_surface_error = 0; ///< input -> zero set: max over fresh surface samples of |f|/|∇f| (first-order distance)
-  double max_zero_set_error = 0;///< zero set -> input: max distance to the mesh of zero-set points (grid-edge crossings, seed rays, and the vertices of the mesh check when it ran)
+  double max_zero_set_error = 0;///< zero set -> input: max distance to the mesh of zero-set points (grid-edge crossings, seed rays, and the vertices of the mesh check when it ran); NaN (null in a report) in an iteration that left the grid and the zero set out (while the samples fail and the grid's last measurement found nothing, three iterations in four)
   double mean_error = 0;        ///< mean of the same
   std::size_t sign_errors = 0;  ///< volume samples farther than the tolerance from the mesh where f has the wrong sign
   std::size_t solver_iterations = 0;  ///< conjugate-gradient iterations of this iteration's solve (0: dense solve)

@@ -177,9 +177,10 @@ public:
       phase("measure");
       Measurement m = measure(f);
       // The maximum over one fresh sample fluctuates: a lucky one can pass a function that is not
-      // within the tolerance. Convergence must survive a second, independent measurement.
+      // within the tolerance. Convergence must survive a second, independent measurement (its
+      // random samples drawn afresh; what the grid and the zero set's points gave is the same).
       if(passes(m)) {
-        Measurement again = measure(f);
+        Measurement again = measure(f, &m);
         if(!passes(again)) m = std::move(again);
       }
       // Samples cannot see everything the meshers will: the last word is the mesh itself.
@@ -194,7 +195,7 @@ public:
       fi.interpolation_residual = solver_.max_residual();
       fi.max_error = m.max_error;
       fi.max_surface_error = m.max_surface_error;
-      fi.max_zero_set_error = m.max_zero_set_error;
+      fi.max_zero_set_error = m.zero_set_measured ? m.max_zero_set_error : std::numeric_limits<double>::quiet_NaN();
       fi.mean_error = m.mean_error;
       fi.sign_errors = m.sign_errors.size();
       fi.mesh_checked = m.mesh_checked;
@@ -271,9 +272,11 @@ private:
   {
     std::vector<Candidate> surface;  // sorted by decreasing error
     std::vector<std::pair<Vec3, double>> sign_errors;  // point and its exact signed distance
+    std::vector<std::pair<Vec3, double>> grid_sign_errors;  // those of them at the validation grid's nodes
     std::vector<Validation_grid::Disagreement> zero_set_errors;  // sorted by decreasing error
     std::vector<Validation_grid::Disagreement> weak_nodes;       // right sign, but barely (sorted)
     std::size_t barely_signed = 0;  // weak nodes that block convergence (see measure())
+    bool zero_set_measured = true;  // the validation grid and the zero set's points were (see measure())
     bool mesh_checked = false;      // the zero set's mesh was measured (check_by_meshing())
     bool unchecked = false;         // it passed the samples, but no mesh check was left to confirm it
     bool mesher_failed = false;     // ... or the check's mesher found no surface
@@ -672,7 +675,10 @@ private:
     add_offsets(both, sides);
   }
 
-  Measurement measure(const Current_function& f)
+  // Measures f: fresh random samples of the input and of the volume, and, unless `same_f` already
+  // holds them (a measurement of this very f), the validation grid's nodes and the zero set's points,
+  // which do not depend on the random draw.
+  Measurement measure(const Current_function& f, const Measurement* same_f = nullptr)
   {
     const std::size_t N = solver_.size();
     // Fresh samples every iteration: the constraints were chosen on earlier ones, so the error
@@ -720,12 +726,6 @@ private:
       poll();
       for(std::size_t i = b; i < e; ++i) fv[i] = f.value(volume[i]);
     });
-    const auto& nodes = grid_->nodes();
-    std::vector<double> at_nodes(nodes.size());
-    parallel_for_ranges(nodes.size(), 64, [&](std::size_t b, std::size_t e) {
-      poll();
-      for(std::size_t i = b; i < e; ++i) at_nodes[i] = f.value(nodes[i]);
-    });
     report_.seconds_evaluate += seconds_since(t_eval);
 
     Measurement m;
@@ -734,24 +734,57 @@ private:
       m.max_surface_error = (std::max)(m.max_surface_error, x.error);
       sum += x.error;
     }
-    for(const auto& e : grid_->sign_errors(at_nodes)) m.sign_errors.emplace_back(e.p, e.signed_distance);
-    m.weak_nodes = grid_->weak_nodes(at_nodes, delta_);
-    for(const auto& e : m.weak_nodes)  // f below a quarter of the distance (capped at the offset)
-      if(e.error > 0.25 * (std::min)(std::abs(e.signed_distance), delta_)) ++m.barely_signed;
-    const auto t_zero = Clock::now();
-    measure_zero_set(f, at_nodes, m);
-    report_.seconds_evaluate += seconds_since(t_zero);
-    m.max_error = (std::max)(m.max_surface_error, m.max_zero_set_error);
-    m.mean_error = surface.empty() ? 0.0 : sum / double(surface.size());
+    std::vector<std::pair<Vec3, double>> volume_sign_errors;
     for(std::size_t i = 0; i < volume.size(); ++i) {
       const auto& a = answers[i];
       const double d = CGAL::to_double(a.distance) / diagonal_;
       if(d <= tol_ || Oracle::is_ambiguous(a.oriented_winding_number) || near_rim(volume[i])) continue;
-      if((fv[i] < 0) != a.inside) m.sign_errors.emplace_back(volume[i], a.inside ? -d : d);
+      if((fv[i] < 0) != a.inside) volume_sign_errors.emplace_back(volume[i], a.inside ? -d : d);
     }
+    // The grid's nodes and the zero set's points cost three quarters of a measurement (spot at 6,500
+    // centres: 0.32 s of 0.42 s). While the samples fail on their own and the grid has found nothing
+    // in its last measurement, they are measured only every fourth iteration: no function passes
+    // without them.
+    const bool samples_pass = m.max_surface_error <= tol_ && volume_sign_errors.empty();
+    if(same_f) {
+      m.grid_sign_errors = same_f->grid_sign_errors;
+      m.weak_nodes = same_f->weak_nodes;
+      m.barely_signed = same_f->barely_signed;
+      m.zero_set_errors = same_f->zero_set_errors;
+      m.max_zero_set_error = same_f->max_zero_set_error;
+    } else if(samples_pass || !grid_quiet_ || iterations_without_grid_ >= 3) {
+      measure_grid_and_zero_set(f, m);
+      grid_quiet_ = m.grid_sign_errors.empty() && m.zero_set_errors.empty() && m.barely_signed == 0;
+      iterations_without_grid_ = 0;
+    } else {
+      m.zero_set_measured = false;
+      ++iterations_without_grid_;
+    }
+    m.sign_errors = m.grid_sign_errors;
+    m.sign_errors.insert(m.sign_errors.end(), volume_sign_errors.begin(), volume_sign_errors.end());
+    m.max_error = (std::max)(m.max_surface_error, m.max_zero_set_error);
+    m.mean_error = surface.empty() ? 0.0 : sum / double(surface.size());
     std::stable_sort(surface.begin(), surface.end(), [](const Candidate& a, const Candidate& b) { return a.error > b.error; });
     m.surface.swap(surface);
     return m;
+  }
+
+  // What the validation grid's nodes and the zero set's own points say of f (into `m`).
+  void measure_grid_and_zero_set(const Current_function& f, Measurement& m)
+  {
+    const auto t_eval = Clock::now();
+    const auto& nodes = grid_->nodes();
+    std::vector<double> at_nodes(nodes.size());
+    parallel_for_ranges(nodes.size(), 64, [&](std::size_t b, std::size_t e) {
+      poll();
+      for(std::size_t i = b; i < e; ++i) at_nodes[i] = f.value(nodes[i]);
+    });
+    for(const auto& e : grid_->sign_errors(at_nodes)) m.grid_sign_errors.emplace_back(e.p, e.signed_distance);
+    m.weak_nodes = grid_->weak_nodes(at_nodes, delta_);
+    for(const auto& e : m.weak_nodes)  // f below a quarter of the distance (capped at the offset)
+      if(e.error > 0.25 * (std::min)(std::abs(e.signed_distance), delta_)) ++m.barely_signed;
+    measure_zero_set(f, at_nodes, m);
+    report_.seconds_evaluate += seconds_since(t_eval);
   }
 
   // Adds the worst samples as constraints; false if none could be added.
@@ -924,6 +957,8 @@ private:
   Zero_set_mesher mesher_;
   std::vector<std::array<double, 3>> checked_points_;  // the last mesh check's mesh
   std::vector<std::array<std::size_t, 3>> checked_triangles_;
+  bool grid_quiet_ = false;  // the last measurement of the grid and the zero set found nothing (measure())
+  std::size_t iterations_without_grid_ = 0;
   Checked best_checked_;
   std::vector<Vec3> worst_trail_;  // where each iteration's largest error lay (stalled())
   Clock::time_point start_;
