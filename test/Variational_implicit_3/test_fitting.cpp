@@ -54,6 +54,25 @@ std::string skip_reason(const std::string& path, const char* length)
   return "";
 }
 
+// The loop leaves the grid and the zero set's points out of a measurement (max_zero_set_error NaN)
+// only while the samples fail on their own, three iterations in a row at most, never at the end of
+// a converged fit.
+void expect_zero_set_measured_when_it_counts(const VI::Fitting_report& r, double tolerance)
+{
+  std::size_t left_out = 0;
+  for(const VI::Fitting_iteration& it : r.iterations) {
+    if(!std::isnan(it.max_zero_set_error)) {
+      left_out = 0;
+      continue;
+    }
+    ++left_out;
+    EXPECT_LE(left_out, 3u) << "iteration " << it.iteration;
+    EXPECT_TRUE(it.max_surface_error > tolerance || it.sign_errors > 0) << "iteration " << it.iteration << " could pass unmeasured";
+    EXPECT_FALSE(it.mesh_checked) << "iteration " << it.iteration;
+  }
+  if(r.converged) EXPECT_FALSE(std::isnan(r.iterations.back().max_zero_set_error));
+}
+
 // Meshes f at the default criteria and checks that it is one closed sphere-like surface.
 Mesh expect_one_closed_sphere(const Function& f)
 {
@@ -279,6 +298,7 @@ TEST(Fitting, MeshCheckConfirmsConvergenceOnTheMesh)
   ASSERT_TRUE(r.converged) << r.stop_reason;
   EXPECT_GE(r.mesh_checks, 1u);
   EXPECT_TRUE(r.iterations.back().mesh_checked);
+  expect_zero_set_measured_when_it_counts(r, 3e-3);
   ASSERT_FALSE(r.surface_points.empty());
   EXPECT_GE(r.surface_triangles.size(), r.surface_points.size());
   const Oracle truth(t);
@@ -535,11 +555,12 @@ TEST(FittingRealMesh, SpotConvergesAndKeepsItsTopology)
 TEST(FittingRealMesh, CheburashkaMeshCheckKeepsTheGenus)
 {
   const std::string path = shared_mesh("cheburashka.obj");
-  if(const std::string why = skip_reason(path, "an 80-second fit"); !why.empty()) GTEST_SKIP() << why;
+  if(const std::string why = skip_reason(path, "a 40-second fit"); !why.empty()) GTEST_SKIP() << why;
   const Soup s = VI::read_triangle_soup<Kernel>(path);
   VI::Fitting_report r;
   fit(s, VI::Fitting_options(), r);
   ASSERT_TRUE(r.converged) << r.stop_reason << " " << r.max_error;
+  expect_zero_set_measured_when_it_counts(r, 1e-3);  // its long tail leaves them out (2026-12: 16 of 42 iterations)
   ASSERT_FALSE(r.surface_points.empty());
   Mesh m;  // the checked mesh, as `varimp fit --mesh` writes it
   std::vector<Mesh::Vertex_index> v;
