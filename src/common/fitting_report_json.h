@@ -10,6 +10,7 @@
 
 #include <cstddef>
 #include <ostream>
+#include <string>
 
 namespace varimp {
 
@@ -74,6 +75,11 @@ inline void write_report_json(std::ostream& os, const CGAL::Variational_implicit
      << ",\n  \"converged\": " << (r.converged ? "true" : "false") << ",\n  \"stop_reason\": " << json_string(r.stop_reason)
      << ",\n  \"outcome\": " << json_string(outcome) << ",\n  \"encloses_volume\": " << (r.encloses_volume ? "true" : "false")
      << ",\n  \"mesh_checks\": " << r.mesh_checks;
+  const auto& t = r.topology;
+  os << ",\n  \"topology\": {\"input_euler\": " << t.input_euler << ", \"input_components\": " << t.input_components
+     << ", \"result_euler\": " << (t.result_meshed ? std::to_string(t.result_euler) : "null")
+     << ", \"result_components\": " << (t.result_meshed ? std::to_string(t.result_components) : "null")
+     << ", \"kept\": " << (t.kept ? (*t.kept ? "true" : "false") : "null") << "}";
   if(mesh)
     os << ",\n  \"mesh\": {\"vertices\": " << mesh->vertices << ", \"faces\": " << mesh->faces
        << ", \"max_distance\": " << json_number(mesh->max_distance)

@@ -122,7 +122,13 @@ Distances distances(const std::vector<K::Point_3>& samples, const Oracle& to, co
   return r;
 }
 
-long euler(const VI::Mesh_facts& f) { return long(f.vertices) - long(f.edges) + long(f.faces); }
+// Whether OTHER has REF's Euler characteristic and components, as JSON: null where REF is open or
+// non-manifold (its topology is then not a surface's to keep).
+const char* topology_kept(const VI::Mesh_facts& ref, const VI::Mesh_facts& other)
+{
+  if(!ref.closed_manifold()) return "null";
+  return ref.euler_characteristic() == other.euler_characteristic() && ref.components == other.components ? "true" : "false";
+}
 
 int run(const std::vector<std::string>& args)
 {
@@ -154,9 +160,11 @@ int run(const std::vector<std::string>& args)
             << ",\n  \"hausdorff_other_to_ref\": " << json_number(o2r.max / diag)
             << ",\n  \"mean_ref_to_other\": " << json_number(r2o.mean / diag)
             << ",\n  \"mean_other_to_ref\": " << json_number(o2r.mean / diag)
-            << ",\n  \"euler_ref\": " << euler(ref.facts) << ",\n  \"euler_other\": " << euler(other.facts)
+            << ",\n  \"euler_ref\": " << ref.facts.euler_characteristic()
+            << ",\n  \"euler_other\": " << other.facts.euler_characteristic()
             << ",\n  \"components_ref\": " << ref.facts.components
             << ",\n  \"components_other\": " << other.facts.components
+            << ",\n  \"topology_kept\": " << topology_kept(ref.facts, other.facts)
             << ",\n  \"closed_ref\": " << (ref.facts.closed ? "true" : "false")
             << ",\n  \"closed_other\": " << (other.facts.closed ? "true" : "false")
             << ",\n  \"faces_ref\": " << ref.facts.faces << ",\n  \"faces_other\": " << other.facts.faces
@@ -173,7 +181,8 @@ const varimp::Register_command reg("compare",
   {"  varimp compare REF_MESH OTHER_MESH [--samples N] [--threads T] [--away-from-holes R]\n"
    "      JSON: two-sided Hausdorff and mean distances (fractions of REF's diagonal, from every vertex plus\n"
    "      about N area-uniform points per surface, default 200000), Euler characteristic, components,\n"
-   "      closedness (after welding coincident vertices); works on broken meshes (soups) too.\n"
+   "      closedness (after welding coincident vertices), and topology_kept (both agree; null where REF\n"
+   "      is open or non-manifold); works on broken meshes (soups) too.\n"
    "      --away-from-holes R adds both Hausdorff distances without what lies within R (a fraction of\n"
    "      REF's diagonal) of REF's boundary edges: REF's points there and OTHER's points whose closest\n"
    "      point of REF is there (the caps over REF's holes)",

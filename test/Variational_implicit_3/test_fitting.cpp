@@ -262,6 +262,10 @@ TEST(Fitting, OpenInputGivesAClosedSurfaceThatFollowsItAwayFromTheHole)
   const Function f = fit(s, VI::Fitting_options().tolerance(2e-3), r);
   EXPECT_TRUE(r.converged) << r.stop_reason;
   EXPECT_FALSE(r.input.closed);
+  EXPECT_EQ(r.topology.input_euler, 1);  // a disc
+  ASSERT_TRUE(r.topology.result_meshed);
+  EXPECT_EQ(r.topology.result_euler, 2);  // the sphere that caps the hole
+  EXPECT_FALSE(r.topology.kept.has_value());  // an open input's topology is not a surface's to keep
   Mesh m;
   VI::mesh_implicit_surface(f, m);
   EXPECT_TRUE(CGAL::is_closed(m));
@@ -299,6 +303,14 @@ TEST(Fitting, MeshCheckConfirmsConvergenceOnTheMesh)
   EXPECT_GE(r.mesh_checks, 1u);
   EXPECT_TRUE(r.iterations.back().mesh_checked);
   expect_zero_set_measured_when_it_counts(r, 3e-3);
+  // The torus and its checked mesh: Euler characteristic 0, one component.
+  EXPECT_EQ(r.topology.input_euler, 0);
+  EXPECT_EQ(r.topology.input_components, 1u);
+  ASSERT_TRUE(r.topology.result_meshed);
+  EXPECT_EQ(r.topology.result_euler, 0);
+  EXPECT_EQ(r.topology.result_components, 1u);
+  ASSERT_TRUE(r.topology.kept.has_value());
+  EXPECT_TRUE(*r.topology.kept);
   ASSERT_FALSE(r.surface_points.empty());
   EXPECT_GE(r.surface_triangles.size(), r.surface_points.size());
   const Oracle truth(t);
@@ -319,6 +331,9 @@ TEST(Fitting, MeshCheckConfirmsConvergenceOnTheMesh)
   EXPECT_TRUE(off.converged);
   EXPECT_EQ(off.mesh_checks, 0u);
   EXPECT_TRUE(off.surface_points.empty());
+  EXPECT_EQ(off.topology.input_euler, 0);
+  EXPECT_FALSE(off.topology.result_meshed);
+  EXPECT_FALSE(off.topology.kept.has_value());  // no mesh, no verdict
 }
 
 // Progress stays alive between iterations: every phase is announced as it starts, the seconds-long

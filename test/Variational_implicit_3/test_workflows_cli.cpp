@@ -65,6 +65,7 @@ TEST_F(Workflow, CompareOfAMeshWithItselfIsZeroAndCountsTopology)
   EXPECT_EQ(json_value(json, "euler_ref"), 0);
   EXPECT_EQ(json_value(json, "components_ref"), 1);
   EXPECT_EQ(json_value(json, "closed_other"), 1);
+  EXPECT_NE(json.find("\"topology_kept\": true"), std::string::npos) << json;
 }
 
 TEST_F(Workflow, CompareMeasuresKnownDistancesBothWays)
@@ -84,6 +85,7 @@ TEST_F(Workflow, CompareMeasuresKnownDistancesBothWays)
   EXPECT_EQ(json_value(json, "euler_ref"), 2);
   EXPECT_EQ(json_value(json, "euler_other"), 4);
   EXPECT_EQ(json_value(json, "components_other"), 2);
+  EXPECT_NE(json.find("\"topology_kept\": false"), std::string::npos) << json;  // a second component
 }
 
 TEST_F(Workflow, CompareReadsBrokenMeshesAsSoups)
@@ -99,6 +101,9 @@ TEST_F(Workflow, CompareReadsBrokenMeshesAsSoups)
   EXPECT_EQ(json_value(json, "closed_other"), 0);
   EXPECT_EQ(json_value(json, "components_other"), 1);
   EXPECT_EQ(json_value(json, "euler_other"), 1);  // a disc
+  EXPECT_NE(json.find("\"topology_kept\": false"), std::string::npos) << json;  // REF is closed, OTHER a disc
+  const std::string reversed_roles = compare(off("loose2.off", loose), off("s2.off", s));
+  EXPECT_NE(reversed_roles.find("\"topology_kept\": null"), std::string::npos) << reversed_roles;  // an open REF
   EXPECT_LT(json_value(json, "hausdorff_other_to_ref"), 1e-12);
   // The hole's interior is off the other surface, by less than the triangle's size.
   EXPECT_GT(json_value(json, "hausdorff_ref_to_other"), 1e-4);

@@ -14,6 +14,7 @@
 #include <atomic>
 #include <cstddef>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -44,6 +45,24 @@ struct Fitting_error_location
 {
   std::array<double, 3> point{{0, 0, 0}};  ///< a point of the input surface (distance to the zero set) or of the zero set (distance to the input), user coordinates
   double error = 0;                        ///< that distance (first order on the input side), relative to the diagonal
+};
+
+/// \ingroup PkgVariationalImplicit3Ref
+/// The topology of a fit's input and of its checked mesh (`Fitting_report::surface_points`), counted
+/// after welding exactly coincident vertices. The mesh check measures distances only: a handle whose
+/// vertices all lie near the input passes it, and this is where the report says so.
+struct Fitting_topology
+{
+  long input_euler = 0;                 ///< the input's Euler characteristic, V - E + F
+  std::size_t input_components = 0;     ///< the input's connected components
+  bool result_meshed = false;           ///< a checked mesh exists (the two figures below are its)
+  long result_euler = 0;                ///< the checked mesh's Euler characteristic
+  std::size_t result_components = 0;    ///< the checked mesh's connected components
+  /// Whether both Euler characteristic and components agree, where the input is closed and manifold
+  /// and a mesh was checked; empty otherwise (an open input's caps change its topology by design).
+  /// Self-intersections are not looked for: a self-intersecting input's figures count its sheets as
+  /// given, not the solid they bound, and rarely agree with a result's.
+  std::optional<bool> kept;
 };
 
 /// \ingroup PkgVariationalImplicit3Ref
@@ -82,6 +101,7 @@ struct Fitting_report
   /// it instead of meshing again.
   std::vector<std::array<double, 3>> surface_points;
   std::vector<std::array<std::size_t, 3>> surface_triangles; ///< the triangles of `surface_points`, oriented outward
+  Fitting_topology topology;                 ///< Euler characteristic and components of the input and of `surface_points`
   double seconds_total = 0;                  ///< everything
 };
 

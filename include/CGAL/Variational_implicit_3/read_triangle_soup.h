@@ -97,6 +97,11 @@ struct Mesh_facts
     if(unreferenced_vertices) s << ", " << unreferenced_vertices << " unreferenced vertices ignored";
     return s.str();
   }
+  /// The Euler characteristic V - E + F (welded vertices, undirected edges, triangles).
+  long euler_characteristic() const { return long(vertices) - long(edges) + long(faces); }
+  /// Closed and manifold at its edges and vertices: a surface whose Euler characteristic and
+  /// components say what its topology is.
+  bool closed_manifold() const { return closed && non_manifold_vertices == 0; }
 };
 
 /// \ingroup PkgVariationalImplicit3Ref
