@@ -272,7 +272,7 @@ private:
   {
     std::vector<Candidate> surface;  // sorted by decreasing error
     std::vector<std::pair<Vec3, double>> sign_errors;  // point and its exact signed distance
-    std::vector<std::pair<Vec3, double>> grid_sign_errors;  // those of them at the validation grid's nodes
+    std::size_t grid_sign_errors = 0;  // the first of them, at the validation grid's nodes
     std::vector<Validation_grid::Disagreement> zero_set_errors;  // sorted by decreasing error
     std::vector<Validation_grid::Disagreement> weak_nodes;       // right sign, but barely (sorted)
     std::size_t barely_signed = 0;  // weak nodes that block convergence (see measure())
@@ -748,19 +748,19 @@ private:
     const bool samples_pass = m.max_surface_error <= tol_ && volume_sign_errors.empty();
     if(same_f) {
       m.grid_sign_errors = same_f->grid_sign_errors;
+      m.sign_errors.assign(same_f->sign_errors.begin(), same_f->sign_errors.begin() + std::ptrdiff_t(same_f->grid_sign_errors));
       m.weak_nodes = same_f->weak_nodes;
       m.barely_signed = same_f->barely_signed;
       m.zero_set_errors = same_f->zero_set_errors;
       m.max_zero_set_error = same_f->max_zero_set_error;
     } else if(samples_pass || !grid_quiet_ || iterations_without_grid_ >= 3) {
       measure_grid_and_zero_set(f, m);
-      grid_quiet_ = m.grid_sign_errors.empty() && m.zero_set_errors.empty() && m.barely_signed == 0;
+      grid_quiet_ = m.grid_sign_errors == 0 && m.zero_set_errors.empty() && m.barely_signed == 0;
       iterations_without_grid_ = 0;
     } else {
       m.zero_set_measured = false;
       ++iterations_without_grid_;
     }
-    m.sign_errors = m.grid_sign_errors;
     m.sign_errors.insert(m.sign_errors.end(), volume_sign_errors.begin(), volume_sign_errors.end());
     m.max_error = (std::max)(m.max_surface_error, m.max_zero_set_error);
     m.mean_error = surface.empty() ? 0.0 : sum / double(surface.size());
@@ -779,7 +779,8 @@ private:
       poll();
       for(std::size_t i = b; i < e; ++i) at_nodes[i] = f.value(nodes[i]);
     });
-    for(const auto& e : grid_->sign_errors(at_nodes)) m.grid_sign_errors.emplace_back(e.p, e.signed_distance);
+    for(const auto& e : grid_->sign_errors(at_nodes)) m.sign_errors.emplace_back(e.p, e.signed_distance);
+    m.grid_sign_errors = m.sign_errors.size();
     m.weak_nodes = grid_->weak_nodes(at_nodes, delta_);
     for(const auto& e : m.weak_nodes)  // f below a quarter of the distance (capped at the offset)
       if(e.error > 0.25 * (std::min)(std::abs(e.signed_distance), delta_)) ++m.barely_signed;
