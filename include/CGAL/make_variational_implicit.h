@@ -48,23 +48,6 @@ inline void mesh_zero_set_for_check(const Cubic_rbf_model& model, std::vector<st
   triangle_arrays(mesh, points, triangles);
 }
 
-// The topology of the input (its facts) and of the checked mesh, and whether they agree.
-inline Fitting_topology fitting_topology(const Mesh_facts& input, const std::vector<std::array<double, 3>>& points,
-                                         const std::vector<std::array<std::size_t, 3>>& triangles)
-{
-  Fitting_topology t;
-  t.input_euler = input.euler_characteristic();
-  t.input_components = input.components;
-  if(triangles.empty()) return t;
-  const Soup_topology mesh = analyze_soup(points.size(), [&](std::size_t i) { return points[i]; }, triangles);
-  t.result_meshed = true;
-  t.result_euler = long(mesh.vertices) - long(mesh.edges) + long(triangles.size());
-  t.result_components = mesh.number_of_components;
-  if(input.closed_manifold())
-    t.kept = t.result_euler == t.input_euler && t.result_components == t.input_components;
-  return t;
-}
-
 } // namespace internal
 } // namespace Variational_implicit_3
 
@@ -85,9 +68,11 @@ inline Fitting_topology fitting_topology(const Mesh_facts& input, const std::vec
 /// their exact signed distance), kept apart by a minimum spacing, about 40% more constraints per
 /// iteration, and solve again by extending the factorization. Stops when the measured maximum error
 /// is within the tolerance with no sign errors — confirmed, unless `options.mesh_check(false)`, on the
-/// zero set meshed as `mesh_implicit_surface()` meshes it, every vertex measured — or at a cap; the
-/// report says which, and gives the Euler characteristic and components of the input and of the
-/// checked mesh (`Fitting_report::topology`; the check measures distances only). Samples within
+/// zero set meshed as `mesh_implicit_surface()` meshes it, every vertex measured and, where the input
+/// is closed, manifold and free of inner sheets, its Euler characteristic and components the
+/// input's (where they are not, probes beside the mesh find where f's sign is wrong and become
+/// constraints) — or at a cap; the report says which, and gives the topology of the input and of
+/// the checked mesh (`Fitting_report::topology`, with the places where they differ). Samples within
 /// 1% of the diagonal of a hole's rim, and volume samples whose winding number is ambiguous, do not
 /// count: an open surface cannot be followed across its holes. An input whose every feature lies
 /// below the tolerance or the offset can give a function that encloses no volume: the report says so
@@ -112,7 +97,6 @@ make_variational_implicit(const Variational_implicit_3::Mesh_oracle_3<TriangleMe
   Variational_implicit_3::Fitting_report& r = report ? *report : local;
   Variational_implicit_function_3<Gt> f(
       Variational_implicit_3::internal::fit_cubic_rbf(oracle, options, r, &Variational_implicit_3::internal::mesh_zero_set_for_check));
-  r.topology = Variational_implicit_3::internal::fitting_topology(r.input, r.surface_points, r.surface_triangles);
   return f;
 }
 

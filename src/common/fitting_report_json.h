@@ -40,7 +40,19 @@ inline void write_iteration_json(std::ostream& os, const CGAL::Variational_impli
      << ", \"max_zero_set_error\": " << json_number(it.max_zero_set_error) << ", \"mean_error\": " << json_number(it.mean_error)
      << ", \"sign_errors\": " << it.sign_errors << ", \"solver_iterations\": " << it.solver_iterations
      << ", \"interpolation_residual\": " << json_number(it.interpolation_residual)
-     << ", \"mesh_checked\": " << (it.mesh_checked ? "true" : "false") << ", \"seconds\": " << json_number(it.seconds) << "}";
+     << ", \"mesh_checked\": " << (it.mesh_checked ? "true" : "false")
+     << ", \"topology_kept\": " << (it.topology_kept ? (*it.topology_kept ? "true" : "false") : "null")
+     << ", \"seconds\": " << json_number(it.seconds) << "}";
+}
+
+/// Points as a JSON array of {"x", "y", "z"} objects.
+inline void write_points_json(std::ostream& os, const std::vector<std::array<double, 3>>& points)
+{
+  os << "[";
+  for(std::size_t i = 0; i < points.size(); ++i)
+    os << (i ? ", " : "") << "{\"x\": " << json_number(points[i][0]) << ", \"y\": " << json_number(points[i][1])
+       << ", \"z\": " << json_number(points[i][2]) << "}";
+  os << "]";
 }
 
 /// The whole report: the input's facts, the oracle's orientation of each part, warnings, every
@@ -79,7 +91,9 @@ inline void write_report_json(std::ostream& os, const CGAL::Variational_implicit
   os << ",\n  \"topology\": {\"input_euler\": " << t.input_euler << ", \"input_components\": " << t.input_components
      << ", \"result_euler\": " << (t.result_meshed ? std::to_string(t.result_euler) : "null")
      << ", \"result_components\": " << (t.result_meshed ? std::to_string(t.result_components) : "null")
-     << ", \"kept\": " << (t.kept ? (*t.kept ? "true" : "false") : "null") << "}";
+     << ", \"kept\": " << (t.kept ? (*t.kept ? "true" : "false") : "null") << ", \"places\": ";
+  write_points_json(os, t.places);
+  os << "}";
   if(mesh)
     os << ",\n  \"mesh\": {\"vertices\": " << mesh->vertices << ", \"faces\": " << mesh->faces
        << ", \"max_distance\": " << json_number(mesh->max_distance)

@@ -281,10 +281,14 @@ int run(const std::vector<std::string>& args)
     std::cerr << "mesh: " << written.vertices << " vertices, " << written.faces << " faces, every vertex within "
               << written.max_distance << " of the diagonal of the input\n";
   const VI::Fitting_topology& topology = report.topology;
-  if(!quiet && topology.kept && !*topology.kept)
+  if(!quiet && topology.kept && !*topology.kept) {
     std::cerr << "topology: the checked mesh has Euler characteristic " << topology.result_euler << ", components "
-              << topology.result_components << "; the input " << topology.input_euler << ", " << topology.input_components
-              << " (walls or gaps thinner than the tolerance?) — see \"topology\" in the report\n";
+              << topology.result_components << "; the input " << topology.input_euler << ", " << topology.input_components;
+    if(!topology.places.empty())
+      std::cerr << "; it differs near (" << topology.places.front()[0] << ", " << topology.places.front()[1] << ", "
+                << topology.places.front()[2] << ")";
+    std::cerr << " (walls or gaps thinner than the tolerance?) — see \"topology\" in the report\n";
+  }
   if(!quiet && report.encloses_volume && !report.converged && !fit_interrupted && !report.worst.empty())
     std::cerr << "largest error " << report.worst.front().error << " near (" << report.worst.front().point[0] << ", "
               << report.worst.front().point[1] << ", " << report.worst.front().point[2]

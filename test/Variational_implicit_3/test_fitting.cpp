@@ -17,6 +17,8 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <limits>
+#include <optional>
 #include <random>
 
 using namespace varimp_test;
@@ -179,6 +181,54 @@ TEST(Fitting, OverlappingPartsGiveTheUnionWithoutInnerWalls)
   EXPECT_EQ(components(m), 1u);
   const Oracle truth(s);
   for(auto v : m.vertices()) ASSERT_LT(truth.distance(m.point(v)), 0.03 * r.diagonal) << m.point(v);
+}
+
+// Two spheres half a tolerance apart. A fit that followed only distances merged them across the
+// gap (one component with handles, Euler -8 at 1e-3, every vertex within the tolerance); the
+// topology check sees the mesh's topology differ from the input's, finds the merged patches at the
+// midpoints of the gap and opens it.
+TEST(Fitting, ThinGapBetweenTwoPartsStaysOpen)
+{
+  const double tol = 2e-3, diagonal = std::sqrt(24.0);  // the two spheres' box: 4 x 2 x 2
+  const double gap = 0.5 * tol * diagonal;
+  const Soup two = merged(sphere(1.0, 32), sphere(1.0, 32, Kernel::Point_3(2 + gap, 0, 0)));
+  VI::Fitting_report r;
+  const Function f = fit(two, VI::Fitting_options().tolerance(tol), r);
+  EXPECT_TRUE(r.converged) << r.stop_reason << " max error " << r.max_error;
+  EXPECT_EQ(r.topology.input_euler, 4);
+  EXPECT_EQ(r.topology.input_components, 2u);
+  ASSERT_TRUE(r.topology.kept.has_value());
+  EXPECT_TRUE(*r.topology.kept) << "Euler " << r.topology.result_euler << ", components " << r.topology.result_components;
+  EXPECT_TRUE(r.topology.places.empty());
+  EXPECT_GT(f(Kernel::Point_3(1 + gap / 2, 0, 0)), 0);  // the gap is open between the spheres' nearest points
+  ASSERT_FALSE(r.iterations.empty());
+  for(const auto& it : r.iterations) EXPECT_EQ(it.topology_kept.has_value(), it.mesh_checked) << "iteration " << it.iteration;
+  EXPECT_EQ(r.iterations.back().topology_kept, std::optional<bool>(true));
+  Mesh m;
+  VI::mesh_implicit_surface(f, m);
+  EXPECT_EQ(components(m), 2u);
+  EXPECT_EQ(euler(m), 4);
+}
+
+// Two spheres a hundredth of a tolerance apart: constraints cannot keep a gap that thin open, and
+// the fit must say so rather than converge: the topology not kept, the fit not converged, and a
+// place at the gap.
+TEST(Fitting, HandleThatCannotBeRemovedIsReportedAtItsPlace)
+{
+  const double tol = 2e-3, diagonal = std::sqrt(24.0);
+  const double gap = 1e-5 * diagonal;
+  const Soup two = merged(sphere(1.0, 32), sphere(1.0, 32, Kernel::Point_3(2 + gap, 0, 0)));
+  VI::Fitting_report r;
+  fit(two, VI::Fitting_options().tolerance(tol), r);
+  EXPECT_FALSE(r.converged) << r.stop_reason;
+  ASSERT_TRUE(r.topology.kept.has_value());
+  EXPECT_FALSE(*r.topology.kept);
+  ASSERT_FALSE(r.topology.places.empty());
+  EXPECT_LE(r.topology.places.size(), 10u);
+  double nearest = std::numeric_limits<double>::infinity();
+  for(const auto& p : r.topology.places)
+    nearest = (std::min)(nearest, std::sqrt(CGAL::squared_distance(Kernel::Point_3(p[0], p[1], p[2]), Kernel::Point_3(1 + gap / 2, 0, 0))));
+  EXPECT_LT(nearest, 0.02 * r.diagonal);
 }
 
 // A hollow ball (outer sphere outward, inner one inward: a solid with a cavity) and the same with a

@@ -92,7 +92,11 @@ TEST_F(Cli, FitWritesModelReportAndClosedMesh)
   for(const char* key : {"\"input\"", "\"vertices\"", "\"faces\"", "\"closed\"", "\"components\"", "\"diagonal\"",
                          "\"iterations\"", "\"centers\"", "\"max_error\"", "\"mean_error\"", "\"sign_errors\"",
                          "\"converged\": true", "\"stop_reason\": \"converged\"", "\"seconds\"", "\"oracle\"",
-                         "\"solve\"", "\"evaluate\"", "\"mesh\"", "\"total\""})
+                         "\"solve\"", "\"evaluate\"", "\"mesh\"", "\"total\"",
+                         // the torus's topology, kept by the checked mesh of the last iteration
+                         "\"topology\": {\"input_euler\": 0, \"input_components\": 1, \"result_euler\": 0, \"result_components\": 1, "
+                         "\"kept\": true, \"places\": []}",
+                         "\"mesh_checked\": true, \"topology_kept\": true"})
     EXPECT_NE(json.find(key), std::string::npos) << key << "\n" << json;
   const std::string off_text = slurp(surface);
   EXPECT_EQ(off_text.rfind("OFF", 0), 0u);

@@ -35,6 +35,9 @@ struct Fitting_iteration
   std::size_t solver_iterations = 0;  ///< conjugate-gradient iterations of this iteration's solve (0: dense solve)
   double interpolation_residual = 0;  ///< max |value - f| at the constraints after the solve, relative to the diagonal
   bool mesh_checked = false;    ///< the zero set was meshed and every vertex measured (see `Fitting_options::mesh_check()`)
+  /// On a mesh-checked iteration whose input has a topology to keep (see `Fitting_topology::kept`):
+  /// whether the checked mesh has the input's Euler characteristic and components; empty otherwise.
+  std::optional<bool> topology_kept;
   double seconds = 0;           ///< wall time since the fit started
 };
 
@@ -58,11 +61,19 @@ struct Fitting_topology
   bool result_meshed = false;           ///< a checked mesh exists (the two figures below are its)
   long result_euler = 0;                ///< the checked mesh's Euler characteristic
   std::size_t result_components = 0;    ///< the checked mesh's connected components
-  /// Whether both Euler characteristic and components agree, where the input is closed and manifold
-  /// and a mesh was checked; empty otherwise (an open input's caps change its topology by design).
-  /// Self-intersections are not looked for: a self-intersecting input's figures count its sheets as
-  /// given, not the solid they bound, and rarely agree with a result's.
+  /// Whether both Euler characteristic and components agree, where the input has a topology to keep
+  /// and a mesh was checked; empty otherwise. An input has one where it is closed and manifold and
+  /// every face separates its inside from its outside (`Fitting_report::inner_triangles` at most
+  /// 0.01% of the faces: a few crossing faces leave the solid's topology the surface's): an open
+  /// input's caps change its topology by design, and the sheets of a self-intersecting or
+  /// overlapping input count as given, not as the solid they bound. Where it has one, a checked
+  /// mesh that does not keep it does not converge (see `Fitting_options::mesh_check()`).
   std::optional<bool> kept;
+  /// Where the checked mesh's topology differs from the input's (when `kept` is false): up to 10 of
+  /// its vertices, 2% of the diagonal apart, whose normal lies across the input's there (a handle
+  /// through a wall thinner than the tolerance, a bridge across such a gap, a bubble along a sheet),
+  /// user coordinates; empty if none was found.
+  std::vector<std::array<double, 3>> places;
 };
 
 /// \ingroup PkgVariationalImplicit3Ref
@@ -85,7 +96,7 @@ struct Fitting_report
   /// tolerance or the offset. `max_error` is then infinite (no distance bounds the input's from an
   /// empty zero set).
   bool encloses_volume = true;
-  std::string stop_reason;                   ///< "converged", "max_centers", "max_iterations", "time_budget", "callback", "no_admissible_constraints", "mesh_check_limit", "mesh_check_failed" (the mesher found no surface), "interrupted" (`Fitting_options::cancel_flag()`), "stalled" (no 10% gain in 6 iterations, above 3x the tolerance while the centres doubled, or with the largest error at one spot)
+  std::string stop_reason;                   ///< "converged", "max_centers", "max_iterations", "time_budget", "callback", "no_admissible_constraints", "mesh_check_limit", "mesh_check_failed" (the mesher found no surface), "topology_differs" (the checked mesh is within the tolerance but its topology is not the input's, and nothing was found to add where it differs), "interrupted" (`Fitting_options::cancel_flag()`), "stalled" (no 10% gain in 6 iterations, above 3x the tolerance while the centres doubled, or with the largest error at one spot)
   std::vector<Fitting_error_location> worst;  ///< the result's largest errors (up to 10, apart), worst first
   std::size_t dropped_offsets = 0;           ///< off-surface constraints dropped (could not be placed even after shrinking)
   std::size_t inner_triangles = 0;           ///< input triangles with the inside on both sides (sheets within a self-intersecting or overlapping input), not followed
@@ -143,7 +154,11 @@ public:
   /// Check convergence on the mesh users get (default true): when the samples say the fit is within
   /// the tolerance, mesh the zero set as `mesh_implicit_surface()` does by default and measure every
   /// vertex against the input; vertices farther than the tolerance become constraints and the fit
-  /// goes on. It finds what samples and the validation grid miss — thin tunnels under the surface,
+  /// goes on. Where the input has a topology to keep (`Fitting_topology::kept`), the mesh must also
+  /// have its Euler characteristic and components: where it has not, points beside its vertices
+  /// whose normal lies across the input's, on the side where f's sign is not the input's, become
+  /// constraints with their exact signed distance (a handle through a thin wall gets its wall back).
+  /// It finds what samples and the validation grid miss — thin tunnels under the surface,
   /// tips that run on past the input's — at the cost of one meshing per check (at most 8 checks; a
   /// fit still failing then stops with "mesh_check_limit"). A fit that stops short of the tolerance
   /// at a cap or a stall (not at the time budget or the callback) is meshed and measured once more,

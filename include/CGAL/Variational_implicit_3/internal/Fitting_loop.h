@@ -13,6 +13,7 @@
 #include <CGAL/Variational_implicit_3/exceptions.h>
 #include <CGAL/Variational_implicit_3/internal/Cubic_rbf_solver.h>
 #include <CGAL/Variational_implicit_3/internal/Point_hash_grid.h>
+#include <CGAL/Variational_implicit_3/internal/Soup_topology.h>
 #include <CGAL/Variational_implicit_3/internal/Surface_sampler.h>
 #include <CGAL/Variational_implicit_3/internal/Validation_grid.h>
 #include <CGAL/Variational_implicit_3/internal/cancel_flag.h>
@@ -28,6 +29,7 @@
 #include <functional>
 #include <limits>
 #include <numeric>
+#include <optional>
 #include <random>
 #include <sstream>
 #include <string>
@@ -136,6 +138,7 @@ public:
     tol_ = options_.tolerance();
     delta_ = options_.offset();
     constraints_grid_ = Point_hash_grid(tol_ / 2);
+    topology_grid_ = Point_hash_grid(tol_ / 2);
     solver_.reserve(options_.max_centers());
 
     const auto t_oracle = Clock::now();
@@ -144,6 +147,9 @@ public:
     if(std::find(separating.begin(), separating.end(), char(1)) == separating.end()) separating.clear();  // all, then
     Surface_sampler sampler(points_, oracle_.triangles(), oracle_.triangle_signs(), separating);
     report_.inner_triangles = oracle_.triangles().size() - sampler.number_of_separating_triangles();
+    // A few inner faces (horse: 2 of 97k, where 4 pairs of faces cross) leave the solid's topology
+    // the surface's; beast's 968 of 65k (1.5%) do not.
+    keep_topology_ = report_.input.closed_manifold() && double(report_.inner_triangles) <= 1e-4 * double(oracle_.triangles().size());
     sampler_ = &sampler;
     rim_ = std::make_unique<Point_hash_grid>(rim_radius);
     for(const Vec3& p : sampler.boundary_points(rim_radius / 4)) rim_->insert(p);
@@ -185,7 +191,10 @@ public:
       }
       // Samples cannot see everything the meshers will: the last word is the mesh itself.
       if(passes(m) && mesher_ && options_.mesh_check()) {
-        if(report_.mesh_checks < max_mesh_checks) check_by_meshing(f, m);
+        if(report_.mesh_checks < max_mesh_checks) {
+          check_by_meshing(f, m);
+          if(!m.mesher_failed) check_topology(f, m);
+        }
         else m.unchecked = true;
       }
       Fitting_iteration fi;
@@ -199,6 +208,7 @@ public:
       fi.mean_error = m.mean_error;
       fi.sign_errors = m.sign_errors.size();
       fi.mesh_checked = m.mesh_checked;
+      fi.topology_kept = m.topology_kept;
       fi.seconds = seconds_since(start_);
       report_.iterations.push_back(fi);
       worst_trail_.push_back(worst_point(m));
@@ -237,7 +247,7 @@ public:
       if(stalled()) { report_.stop_reason = "stalled"; break; }
       if(solver_.size() >= options_.max_centers()) { report_.stop_reason = "max_centers"; break; }
       poll();
-      if(!select_constraints(m)) { report_.stop_reason = "no_admissible_constraints"; break; }
+      if(!select_constraints(m)) { report_.stop_reason = only_topology_fails(m) ? "topology_differs" : "no_admissible_constraints"; break; }
     } catch(const Interrupted_error&) {
       // The iteration under way is dropped; `best` and the report hold the last finished one's.
       report_.stop_reason = "interrupted";
@@ -249,6 +259,9 @@ public:
     }
     check_unconverged(best);
     finish(best);
+    std::vector<std::array<double, 3>> places = std::move(report_.topology.places);
+    report_.topology = topology_of(report_.surface_points, report_.surface_triangles);
+    if(report_.topology.kept == false) report_.topology.places = std::move(places);
     report_.encloses_volume = report_.encloses_volume && !best.inner_points.empty();
     if(!report_.encloses_volume) report_.max_error = std::numeric_limits<double>::infinity();
     report_.seconds_total = seconds_since(start_);
@@ -272,6 +285,9 @@ private:
   {
     std::vector<Candidate> surface;  // sorted by decreasing error
     std::vector<std::pair<Vec3, double>> sign_errors;  // point and its exact signed distance
+    std::vector<std::pair<Vec3, double>> topology_errors;  // the same, beside a checked mesh of the wrong topology
+    std::vector<std::array<double, 3>> topology_places;   // where that mesh's topology differs (user coordinates)
+    std::optional<bool> topology_kept;  // the checked mesh's topology is the input's (where it has one)
     std::size_t grid_sign_errors = 0;  // the first of them, at the validation grid's nodes
     std::vector<Validation_grid::Disagreement> zero_set_errors;  // sorted by decreasing error
     std::vector<Validation_grid::Disagreement> weak_nodes;       // right sign, but barely (sorted)
@@ -286,7 +302,12 @@ private:
 
   bool passes(const Measurement& m) const
   {
-    return m.max_error <= tol_ && m.sign_errors.empty() && m.barely_signed == 0 && !m.unchecked;
+    return m.max_error <= tol_ && m.sign_errors.empty() && m.barely_signed == 0 && !m.unchecked && m.topology_kept != false;
+  }
+  // Within the tolerance everywhere, but not of the input's topology.
+  bool only_topology_fails(const Measurement& m) const
+  {
+    return m.topology_kept == false && m.max_error <= tol_ && m.sign_errors.empty() && m.barely_signed == 0;
   }
 
   /// \throws Interrupted_error once the caller's cancel flag is raised.
@@ -310,11 +331,20 @@ private:
   }
   bool near_rim(const Vec3& u) const { return !rim_->empty() && rim_->has_point_within(u, rim_radius); }
 
-  void add_constraint(const Vec3& p, double value)
+  void add_constraint(const Vec3& p, double value, bool topology = false)
   {
     pending_points_.push_back(p);
     pending_values_.push_back(value);
-    constraints_grid_.insert(p);
+    (topology ? topology_grid_ : constraints_grid_).insert(p);
+  }
+
+  // No constraint within `spacing` of p (tol/2 unless the topology constraints crowd it, see
+  // select_constraints()), nor a topology constraint within tol/16: they sit closer together, in
+  // walls and gaps thinner than the tolerance, and must not keep the fit from following the
+  // surface beside them (add_topology_constraints()).
+  bool clear_of_constraints(const Vec3& p, double spacing) const
+  {
+    return !constraints_grid_.has_point_within(p, spacing) && !topology_grid_.has_point_within(p, tol_ / 16);
   }
 
   // Off-surface constraints at p + side * delta * n (side = +1 outside, -1 inside) for every sample:
@@ -337,7 +367,7 @@ private:
         const Vec3 c = normalize(closest[k].first);
         const double dist = std::sqrt(squared_distance(u, c));
         const bool right_side = (inside[k] != 0) == (sides[i] < 0);
-        if(right_side && squared_distance(c, samples[i].p) <= 0.25 * d * d && !constraints_grid_.has_point_within(u, tol_ / 2))
+        if(right_side && squared_distance(c, samples[i].p) <= 0.25 * d * d && clear_of_constraints(u, tol_ / 2))
           add_constraint(u, sides[i] < 0 ? -dist : dist);
         else
           retry.push_back(i);
@@ -549,6 +579,221 @@ private:
     else m.unchecked = m.mesher_failed = true;
   }
 
+  // The topology of the input and of a checked mesh, and whether they agree where the input has a
+  // topology to keep (see Fitting_topology).
+  Fitting_topology topology_of(const std::vector<std::array<double, 3>>& points,
+                               const std::vector<std::array<std::size_t, 3>>& triangles) const
+  {
+    Fitting_topology t;
+    t.input_euler = report_.input.euler_characteristic();
+    t.input_components = report_.input.components;
+    if(triangles.empty()) return t;
+    const Soup_topology mesh = analyze_soup(points.size(), [&](std::size_t i) { return points[i]; }, triangles);
+    t.result_meshed = true;
+    t.result_euler = long(mesh.vertices) - long(mesh.edges) + long(triangles.size());
+    t.result_components = mesh.number_of_components;
+    if(keep_topology_) t.kept = t.result_euler == t.input_euler && t.result_components == t.input_components;
+    return t;
+  }
+
+  // The checked mesh's topology against the input's (into `m`) and, where they differ, where: a
+  // handle through a wall thinner than the tolerance, or a bridge across such a gap, has every
+  // vertex within the tolerance of the input, so the distances pass it. Two probes look for it
+  // (probe_across() and probe_thin_parts()); where f's sign at a probe is not the oracle's, the
+  // probe becomes a topology error (a constraint with its exact signed distance), and the places
+  // reported are where they lie (else the vertices whose normal lies across the input's).
+  void check_topology(const Current_function& f, Measurement& m)
+  {
+    const Fitting_topology t = topology_of(checked_points_, checked_triangles_);
+    m.topology_kept = t.kept;
+    if(t.kept != false) return;
+    std::vector<Vec3> x(checked_points_.size());
+    std::vector<Point_3> q(x.size());
+    for(std::size_t i = 0; i < x.size(); ++i) {
+      q[i] = Point_3(checked_points_[i][0], checked_points_[i][1], checked_points_[i][2]);
+      x[i] = normalize(q[i]);
+    }
+    const auto t_oracle = Clock::now();
+    const auto closest = oracle_.closest_points(q);
+    report_.seconds_oracle += seconds_since(t_oracle);
+    std::vector<Fitting_error_location> found, across;
+    probe_across(f, x, closest, m, found, across);
+    probe_thin_parts(f, m, found);
+    for(const auto& l : spread_worst(found.empty() ? std::move(across) : std::move(found))) m.topology_places.push_back(l.point);
+  }
+
+  // Adds to `m.topology_errors` the probes among `probes` where f's sign is not the oracle's (and the
+  // oracle is sure of it); returns, per probe, whether it did.
+  std::vector<char> add_wrongly_signed(const Current_function& f, const std::vector<Vec3>& probes, Measurement& m)
+  {
+    std::vector<Point_3> q;
+    q.reserve(probes.size());
+    for(const Vec3& p : probes) q.push_back(user(p));
+    const auto t_oracle = Clock::now();
+    const auto answers = oracle_.queries(q);
+    report_.seconds_oracle += seconds_since(t_oracle);
+    std::vector<double> fv(probes.size());
+    parallel_for_ranges(probes.size(), 256, [&](std::size_t b, std::size_t e) {
+      for(std::size_t j = b; j < e; ++j) fv[j] = f.value(probes[j]);
+    });
+    std::vector<char> wrong(probes.size(), 0);
+    for(std::size_t j = 0; j < probes.size(); ++j) {
+      const auto& a = answers[j];
+      if(Oracle::is_ambiguous(a.oriented_winding_number) || near_rim(probes[j]) || (fv[j] < 0) == a.inside) continue;
+      const double d = CGAL::to_double(a.distance) / diagonal_;
+      m.topology_errors.emplace_back(probes[j], a.inside ? -d : d);
+      wrong[j] = 1;
+    }
+    return wrong;
+  }
+
+  // A handle's or a bridge's normals lie across the input's, and a bubble along a sheet has them
+  // reversed: vertices whose normal (f's gradient) is more than 60 degrees from the input's normal
+  // at their closest point (into `across`) are probed an eighth, a quarter and a half of the
+  // tolerance from the zero set on both sides (a handle may be thinner than the tolerance).
+  template <class Closest>
+  void probe_across(const Current_function& f, const std::vector<Vec3>& x, const Closest& closest, Measurement& m,
+                    std::vector<Fitting_error_location>& found, std::vector<Fitting_error_location>& across)
+  {
+    static constexpr std::array<double, 6> steps{{0.125, 0.25, 0.5, -0.125, -0.25, -0.5}};  // tolerances
+    std::vector<Vec3> direction(x.size());  // f's gradient, unit, where the vertex is across; else zero
+    parallel_for_ranges(x.size(), 256, [&](std::size_t b, std::size_t e) {
+      for(std::size_t i = b; i < e; ++i) {
+        const Value_and_gradient g = f(x[i]);
+        const double gn = std::sqrt(g.gx * g.gx + g.gy * g.gy + g.gz * g.gz);
+        const Vec3 unit{{g.gx / gn, g.gy / gn, g.gz / gn}};
+        direction[i] = gn > 0 && dot(unit, outward_normal(closest[i].second)) < 0.5 ? unit : Vec3{{0, 0, 0}};
+      }
+    });
+    std::vector<std::size_t> from;
+    std::vector<Vec3> probes;
+    for(std::size_t i = 0; i < x.size(); ++i) {
+      if(dot(direction[i], direction[i]) == 0) continue;
+      from.push_back(i);
+      across.push_back(Fitting_error_location{checked_points_[i], 1 - dot(direction[i], outward_normal(closest[i].second))});
+      for(double s : steps) probes.push_back(add_scaled(x[i], s * tol_, direction[i]));
+    }
+    const std::vector<char> wrong = add_wrongly_signed(f, probes, m);
+    for(std::size_t k = 0; k < from.size(); ++k)
+      if(std::find(wrong.begin() + std::ptrdiff_t(steps.size() * k), wrong.begin() + std::ptrdiff_t(steps.size() * (k + 1)), char(1)) !=
+         wrong.begin() + std::ptrdiff_t(steps.size() * (k + 1)))
+        found.push_back(across[across.size() - from.size() + k]);
+  }
+
+  // The input's parts thinner than the tolerance: where the input's other sheet lies, facing,
+  // within tol along the normal (inward: a wall; outward: a gap). A fit that merges two parts across
+  // such a gap or opens such a wall is wrong at the midpoint between the sheets, and its mesh has no
+  // vertex there to probe from. 100,000 random surface samples find the thin triangles; each is
+  // then sampled about every tolerance (a merged patch can be a few tolerances wide), at most
+  // 200,000 in all, and the midpoints found there are kept. Done once, at the first check whose
+  // topology differs; the midpoints are probed at every such check.
+  void find_thin_parts()
+  {
+    thin_parts_found_ = true;
+    std::mt19937_64 rng(options_.seed() + 1);  // the fit's own draws stay as they were
+    std::vector<Surface_sample> coarse = sampler_->random_samples(100000, rng);
+    std::vector<std::size_t> thin_triangles;
+    thin_midpoints(coarse, &thin_triangles);
+    std::sort(thin_triangles.begin(), thin_triangles.end());
+    thin_triangles.erase(std::unique(thin_triangles.begin(), thin_triangles.end()), thin_triangles.end());
+    double area = 0;
+    for(std::size_t t : thin_triangles) area += triangle_area(t);
+    const double per_area = (std::min)(1 / (tol_ * tol_), 200000 / (std::max)(area, 1e-300));
+    std::vector<Surface_sample> dense;
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    for(std::size_t t : thin_triangles) {
+      const auto& tri = oracle_.triangles()[t];
+      const Vec3 &a = points_[tri[0]], &b = points_[tri[1]], &c = points_[tri[2]];
+      const Vec3 n = outward_normal(t);
+      for(std::size_t k = 0, count = std::size_t(std::ceil(triangle_area(t) * per_area)); k < count; ++k) {
+        double r1 = u(rng), r2 = u(rng);
+        if(r1 + r2 > 1) { r1 = 1 - r1; r2 = 1 - r2; }
+        dense.push_back(Surface_sample{add_scaled(add_scaled(a, r1, sub(b, a)), r2, sub(c, a)), n});
+      }
+    }
+    thin_midpoints(dense, nullptr);
+  }
+
+  double triangle_area(std::size_t t) const
+  {
+    const auto& tri = oracle_.triangles()[t];
+    return 0.5 * norm(cross(sub(points_[tri[1]], points_[tri[0]]), sub(points_[tri[2]], points_[tri[0]])));
+  }
+
+  // The midpoints between `samples` and the input's facing sheet within tol (find_thin_parts())
+  // into thin_midpoints_ with their exact signed distances; the triangles of the samples that have
+  // one into `triangles`, if not null.
+  void thin_midpoints(const std::vector<Surface_sample>& samples, std::vector<std::size_t>* triangles)
+  {
+    static constexpr std::array<double, 4> steps{{-0.5, -1.0, 0.5, 1.0}};  // tolerances along the outward normal
+    std::vector<Point_3> q;
+    q.reserve(steps.size() * samples.size());
+    for(const Surface_sample& x : samples)
+      for(double s : steps) q.push_back(user(add_scaled(x.p, s * tol_, x.n)));
+    const auto inside = oracle_.are_inside(q);
+    const auto other = oracle_.closest_points(q);
+    std::vector<Vec3> mid;
+    std::vector<Point_3> thin_samples;
+    for(std::size_t i = 0; i < samples.size(); ++i)
+      for(std::size_t side = 0; side < 2; ++side)
+        for(std::size_t j = steps.size() * i + 2 * side; j < steps.size() * i + 2 * side + 2; ++j) {
+          if((inside[j] != 0) == (side == 0)) continue;  // still on this side of the sheet
+          if(dot(outward_normal(other[j].second), samples[i].n) < -0.5) {
+            const Vec3 c = normalize(other[j].first);
+            mid.push_back({{(samples[i].p[0] + c[0]) / 2, (samples[i].p[1] + c[1]) / 2, (samples[i].p[2] + c[2]) / 2}});
+            thin_samples.push_back(user(samples[i].p));
+          }
+          break;
+        }
+    if(triangles)
+      for(const auto& c : oracle_.closest_points(thin_samples)) triangles->push_back(c.second);
+    q.clear();
+    for(const Vec3& p : mid) q.push_back(user(p));
+    const auto answers = oracle_.queries(q);
+    for(std::size_t k = 0; k < mid.size(); ++k) {
+      const auto& a = answers[k];
+      if(Oracle::is_ambiguous(a.oriented_winding_number) || near_rim(mid[k])) continue;
+      const double d = CGAL::to_double(a.distance) / diagonal_;
+      thin_midpoints_.emplace_back(mid[k], a.inside ? -d : d);
+    }
+  }
+
+  // The midpoints of the input's thin parts (find_thin_parts()) where f's sign is not the oracle's.
+  void probe_thin_parts(const Current_function& f, Measurement& m, std::vector<Fitting_error_location>& found)
+  {
+    if(!thin_parts_found_) {
+      const auto t_oracle = Clock::now();
+      find_thin_parts();
+      report_.seconds_oracle += seconds_since(t_oracle);
+    }
+    std::vector<double> fv(thin_midpoints_.size());
+    parallel_for_ranges(fv.size(), 256, [&](std::size_t b, std::size_t e) {
+      for(std::size_t k = b; k < e; ++k) fv[k] = f.value(thin_midpoints_[k].first);
+    });
+    for(std::size_t k = 0; k < fv.size(); ++k) {
+      const auto& [p, d] = thin_midpoints_[k];
+      if((fv[k] < 0) == (d < 0)) continue;
+      m.topology_errors.emplace_back(p, d);
+      found.push_back(Fitting_error_location{to_array(user(p)), std::abs(d)});
+    }
+  }
+
+  static std::array<double, 3> to_array(const Point_3& p)
+  {
+    return {{CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())}};
+  }
+
+  // The outward unit normal of input triangle t.
+  Vec3 outward_normal(std::size_t t) const
+  {
+    const auto& tri = oracle_.triangles()[t];
+    const Vec3 &a = points_[tri[0]], &b = points_[tri[1]], &c = points_[tri[2]];
+    Vec3 n = cross(sub(b, a), sub(c, a));
+    const double len = norm(n);
+    for(double& v : n) v *= len > 0 ? double(oracle_.triangle_signs()[t]) / len : 0.0;
+    return n;
+  }
+
   // A fit that stops short of the tolerance (a cap, a stall) is judged on its mesh too: the error it
   // reports is then the mesh's, which its samples underestimate (ogre: samples 0.125%, mesh 0.41%),
   // and `varimp fit --mesh` writes that mesh. Not after the time budget or the caller's stop.
@@ -569,6 +814,9 @@ private:
       return;
     }
     report_.max_error = (std::max)(report_.max_error, m.max_zero_set_error);
+    const Cubic_centers_view view{snapshot.cx.data(), snapshot.cy.data(), snapshot.cz.data(), snapshot.weights.data(), snapshot.size()};
+    check_topology(Current_function{view, snapshot.polynomial}, m);
+    report_.topology.places = m.topology_places;
     if(best_checked_.score < score_of(report_.max_error, report_.sign_errors)) {
       Checked& c = best_checked_;
       best = std::move(c.model);
@@ -590,11 +838,12 @@ private:
     double max_error = 0, mean_error = 0;
     std::size_t sign_errors = 0, centers = 0;
     std::vector<Fitting_error_location> worst;
+    std::vector<std::array<double, 3>> topology_places;
   };
 
   Figures figures_of(const Measurement& m) const
   {
-    return Figures{m.max_error, m.mean_error, m.sign_errors.size(), solver_.size(), worst_locations(m)};
+    return Figures{m.max_error, m.mean_error, m.sign_errors.size(), solver_.size(), worst_locations(m), m.topology_places};
   }
 
   void publish(Figures r)
@@ -604,6 +853,7 @@ private:
     report_.sign_errors = r.sign_errors;
     report_.centers = r.centers;
     report_.worst = std::move(r.worst);
+    report_.topology.places = std::move(r.topology_places);
   }
 
   // Functions compare by their largest error, any sign error counting more than every distance.
@@ -791,14 +1041,23 @@ private:
   // Adds the worst samples as constraints; false if none could be added.
   bool select_constraints(const Measurement& m)
   {
+    if(select_constraints(m, tol_ / 2)) return true;
+    // The interpolant can bulge beside the dense topology constraints of a thin wall, where the
+    // surface's constraints left no room at tol/2 (horse): there, half of it.
+    return !topology_grid_.empty() && select_constraints(m, tol_ / 4);
+  }
+
+  bool select_constraints(const Measurement& m, double min_spacing)
+  {
     const std::size_t N = solver_.size();
     const std::size_t room = options_.max_centers() - N;
     const std::size_t budget = (std::min)(room, (std::max)(std::size_t(64), std::size_t(0.4 * double(N))));
     // New points of one batch are kept apart, so that one bulge does not take the whole batch: first
     // by half the current surface spacing, then (where errors cluster in few places) by half of that,
-    // and so on down to the tolerance. Any constraint is at least tol/2 from every other.
+    // and so on down to the tolerance. Every constraint keeps min_spacing from the others but the
+    // topology constraints (clear_of_constraints()).
     const double spacing = std::sqrt(sampler_->area() / double((std::max)(std::size_t(1), N / 2)));
-    std::size_t added = 0;
+    std::size_t added = add_topology_constraints(m, budget);
     std::vector<Surface_sample> offset_at;
     std::vector<int> offset_side;
     std::vector<char> taken(m.surface.size(), 0);
@@ -807,7 +1066,7 @@ private:
       Point_hash_grid batch(radius);
       for(const Vec3& p : pending_points_) batch.insert(p);
       auto admissible = [&](const Vec3& p) {
-        return !constraints_grid_.has_point_within(p, tol_ / 2) && !batch.has_point_within(p, radius);
+        return clear_of_constraints(p, min_spacing) && !batch.has_point_within(p, radius);
       };
       for(const auto& [p, d] : m.sign_errors) {  // wrongly signed volume points get their exact value
         if(added >= budget / 4) break;
@@ -850,6 +1109,26 @@ private:
     add_offsets(offset_at, offset_side);
     report_.seconds_oracle += seconds_since(t_oracle);
     return !pending_points_.empty();
+  }
+
+  // The topology errors of a checked mesh as constraints, up to `budget`. They lie within the
+  // tolerance of the input, in walls and gaps thinner than it, where other constraints may be nearer
+  // than the tol/2 kept elsewhere: each keeps half its distance to the input (at least tol/16) from
+  // every constraint, and a quarter tolerance from the others of its batch.
+  std::size_t add_topology_constraints(const Measurement& m, std::size_t budget)
+  {
+    std::size_t added = 0;
+    Point_hash_grid batch(tol_ / 4);
+    for(const auto& [p, d] : m.topology_errors) {
+      if(added >= budget) break;
+      const double apart = (std::min)(tol_ / 2, (std::max)(tol_ / 16, std::abs(d) / 2));
+      if(constraints_grid_.has_point_within(p, apart) || topology_grid_.has_point_within(p, apart) || batch.has_point_within(p, tol_ / 4))
+        continue;
+      batch.insert(p);
+      add_constraint(p, d, true);
+      ++added;
+    }
+    return added;
   }
 
   // The largest errors of a measurement (worst first, at most 10, apart: see spread_worst()).
@@ -958,6 +1237,9 @@ private:
   Zero_set_mesher mesher_;
   std::vector<std::array<double, 3>> checked_points_;  // the last mesh check's mesh
   std::vector<std::array<std::size_t, 3>> checked_triangles_;
+  bool keep_topology_ = false;  // the input has a topology the checked meshes must keep (Fitting_topology::kept)
+  bool thin_parts_found_ = false;
+  std::vector<std::pair<Vec3, double>> thin_midpoints_;  // and their exact signed distances (find_thin_parts())
   bool grid_quiet_ = false;  // the last measurement of the grid and the zero set found nothing (measure())
   std::size_t iterations_without_grid_ = 0;
   Checked best_checked_;
@@ -972,6 +1254,7 @@ private:
   std::unique_ptr<Point_hash_grid> rim_;
   std::unique_ptr<Validation_grid> grid_;
   Point_hash_grid constraints_grid_{1e-3};
+  Point_hash_grid topology_grid_{1e-3};  // the topology constraints (add_topology_constraints())
   Cubic_rbf_solver solver_;
   std::vector<Vec3> pending_points_;
   std::vector<double> pending_values_;

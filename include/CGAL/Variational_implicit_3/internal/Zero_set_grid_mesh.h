@@ -28,8 +28,8 @@
 // Not yet the fit's check (benchmark/README.md, "A grid check in place of Surface_mesher"): at
 // cells of four times the tolerance it checks a fitted model in a third to a fifth of a Surface_mesher
 // check's time, but lets through handles thinner than its cells that Surface_mesher then meshes
-// (cheburashka); at twice the tolerance it costs more than the mesher. It is the extraction the
-// topology check will count Euler characteristics on.
+// (cheburashka); at twice the tolerance it costs more than the mesher. The fit's topology check
+// counts on the mesh check's own mesh (Surface_mesher's) for the same reason.
 
 #ifndef CGAL_VARIATIONAL_IMPLICIT_3_INTERNAL_ZERO_SET_GRID_MESH_H
 #define CGAL_VARIATIONAL_IMPLICIT_3_INTERNAL_ZERO_SET_GRID_MESH_H
