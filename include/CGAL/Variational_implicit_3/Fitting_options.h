@@ -63,8 +63,9 @@ struct Fitting_topology
   std::size_t result_components = 0;    ///< the checked mesh's connected components
   /// Whether both Euler characteristic and components agree, where the input has a topology to keep
   /// and a mesh was checked; empty otherwise. An input has one where it is closed and manifold and
-  /// every face separates its inside from its outside (`Fitting_report::inner_triangles` at most
-  /// 0.01% of the faces: a few crossing faces leave the solid's topology the surface's): an open
+  /// every face separates its inside from its outside (the faces with the inside on both sides,
+  /// `Fitting_report::inner_triangles`, at most 0.01% of its area: a few crossing faces leave the
+  /// solid's topology the surface's): an open
   /// input's caps change its topology by design, and the sheets of a self-intersecting or
   /// overlapping input count as given, not as the solid they bound. Where it has one, a checked
   /// mesh that does not keep it does not converge (see `Fitting_options::mesh_check()`).
@@ -155,8 +156,9 @@ public:
   /// the tolerance, mesh the zero set as `mesh_implicit_surface()` does by default and measure every
   /// vertex against the input; vertices farther than the tolerance become constraints and the fit
   /// goes on. Where the input has a topology to keep (`Fitting_topology::kept`), the mesh must also
-  /// have its Euler characteristic and components: where it has not, points beside its vertices
-  /// whose normal lies across the input's, on the side where f's sign is not the input's, become
+  /// have its Euler characteristic and components: where it has not, points where f's sign is not
+  /// the input's inside the input's parts thinner than the tolerance (beside the mesh's vertices
+  /// whose normal lies across the input's, and midway between the sheets of such a part) become
   /// constraints with their exact signed distance (a handle through a thin wall gets its wall back).
   /// It finds what samples and the validation grid miss — thin tunnels under the surface,
   /// tips that run on past the input's — at the cost of one meshing per check (at most 8 checks; a

@@ -147,9 +147,7 @@ public:
     if(std::find(separating.begin(), separating.end(), char(1)) == separating.end()) separating.clear();  // all, then
     Surface_sampler sampler(points_, oracle_.triangles(), oracle_.triangle_signs(), separating);
     report_.inner_triangles = oracle_.triangles().size() - sampler.number_of_separating_triangles();
-    // A few inner faces (horse: 2 of 97k, where 4 pairs of faces cross) leave the solid's topology
-    // the surface's; beast's 968 of 65k (1.5%) do not.
-    keep_topology_ = report_.input.closed_manifold() && double(report_.inner_triangles) <= 1e-4 * double(oracle_.triangles().size());
+    keep_topology_ = report_.input.closed_manifold() && inner_area_fraction(separating) <= 1e-4;
     sampler_ = &sampler;
     rim_ = std::make_unique<Point_hash_grid>(rim_radius);
     for(const Vec3& p : sampler.boundary_points(rim_radius / 4)) rim_->insert(p);
@@ -405,6 +403,22 @@ private:
     return separating;
   }
 
+  // The share of the input's area on faces with the inside on both sides. A few such faces leave
+  // the solid's topology the surface's: two of horse's 97k, where four pairs of faces cross (1.6e-5
+  // of its area), and two slivers of cheburashka's, which has no crossing (1.8e-6); the sheets of
+  // beast's limbs through its body (1.4e-3) do not. `separating` empty: every face separates.
+  double inner_area_fraction(const std::vector<char>& separating) const
+  {
+    double inner = 0, all = 0;
+    for(std::size_t t = 0; t < oracle_.triangles().size(); ++t) {
+      const auto& tri = oracle_.triangles()[t];
+      const double area = norm(cross(sub(points_[tri[1]], points_[tri[0]]), sub(points_[tri[2]], points_[tri[0]])));
+      all += area;
+      if(!separating.empty() && !separating[t]) inner += area;
+    }
+    return all > 0 ? inner / all : 0.0;
+  }
+
   // A closed shell of the input most of whose faces have the inside on both sides (say, a shell inside
   // a solid that the orientation handling did not make a cavity) bounds nothing: the fit drops it.
   void warn_of_shells_bounding_nothing(const std::vector<char>& separating)
@@ -598,8 +612,8 @@ private:
 
   // The checked mesh's topology against the input's (into `m`) and, where they differ, where: a
   // handle through a wall thinner than the tolerance, or a bridge across such a gap, has every
-  // vertex within the tolerance of the input, so the distances pass it. Two probes look for it
-  // (probe_across() and probe_thin_parts()); where f's sign at a probe is not the oracle's, the
+  // vertex within the tolerance of the input, so the distances pass it. The midpoints of the
+  // input's thin parts are probed (probe_thin_parts()): where f's sign is not the oracle's, the
   // probe becomes a topology error (a constraint with its exact signed distance), and the places
   // reported are where they lie (else the vertices whose normal lies across the input's).
   void check_topology(const Current_function& f, Measurement& m)
@@ -616,68 +630,77 @@ private:
     const auto t_oracle = Clock::now();
     const auto closest = oracle_.closest_points(q);
     report_.seconds_oracle += seconds_since(t_oracle);
-    std::vector<Fitting_error_location> found, across;
-    probe_across(f, x, closest, m, found, across);
+    std::vector<Fitting_error_location> found;
+    const std::vector<Fitting_error_location> across = probe_across(f, x, closest, m, found);
     probe_thin_parts(f, m, found);
-    for(const auto& l : spread_worst(found.empty() ? std::move(across) : std::move(found))) m.topology_places.push_back(l.point);
+    for(const auto& l : spread_worst(found.empty() ? across : std::move(found))) m.topology_places.push_back(l.point);
   }
 
-  // Adds to `m.topology_errors` the probes among `probes` where f's sign is not the oracle's (and the
-  // oracle is sure of it); returns, per probe, whether it did.
-  std::vector<char> add_wrongly_signed(const Current_function& f, const std::vector<Vec3>& probes, Measurement& m)
+  // A handle's or a bridge's normals lie across the input's, and a bubble along a sheet has them
+  // reversed. The vertices whose normal (f's gradient) is more than 60 degrees from the input's
+  // normal at their closest point (returned) are probed an eighth, a quarter
+  // and half a tolerance from the zero set on both sides, and a probe becomes a topology error
+  // where f's sign is not the oracle's inside a thin part of the input: the sign changes again
+  // within a tolerance beyond it, away from its closest point. Without that condition the probes
+  // also catch the zero set lying within the tolerance but off the input, and their dense
+  // constraints gave cheburashka handles.
+  template <class Closest>
+  std::vector<Fitting_error_location> probe_across(const Current_function& f, const std::vector<Vec3>& x, const Closest& closest,
+                                                   Measurement& m, std::vector<Fitting_error_location>& found)
   {
+    static constexpr std::array<double, 6> steps{{0.125, 0.25, 0.5, -0.125, -0.25, -0.5}};  // tolerances
+    std::vector<Vec3> direction(x.size());  // f's gradient, unit
+    std::vector<double> cosine(x.size());  // its cosine with the input's normal
+    parallel_for_ranges(x.size(), 256, [&](std::size_t b, std::size_t e) {
+      for(std::size_t i = b; i < e; ++i) {
+        const Value_and_gradient g = f(x[i]);
+        const double gn = std::sqrt(g.gx * g.gx + g.gy * g.gy + g.gz * g.gz);
+        direction[i] = gn > 0 ? Vec3{{g.gx / gn, g.gy / gn, g.gz / gn}} : Vec3{{0, 0, 0}};
+        cosine[i] = gn > 0 ? dot(direction[i], outward_normal(closest[i].second)) : 1.0;
+      }
+    });
+    std::vector<Fitting_error_location> across;
+    std::vector<Vec3> probes;
+    for(std::size_t i = 0; i < x.size(); ++i) {
+      if(!(cosine[i] < 0.5)) continue;
+      across.push_back(Fitting_error_location{checked_points_[i], 1 - cosine[i]});
+      for(double s : steps) probes.push_back(add_scaled(x[i], s * tol_, direction[i]));
+    }
+    // Wrongly signed probes, then the point a tolerance beyond each, away from its closest point.
     std::vector<Point_3> q;
     q.reserve(probes.size());
     for(const Vec3& p : probes) q.push_back(user(p));
     const auto t_oracle = Clock::now();
     const auto answers = oracle_.queries(q);
+    const auto nearest = oracle_.closest_points(q);
     report_.seconds_oracle += seconds_since(t_oracle);
     std::vector<double> fv(probes.size());
     parallel_for_ranges(probes.size(), 256, [&](std::size_t b, std::size_t e) {
       for(std::size_t j = b; j < e; ++j) fv[j] = f.value(probes[j]);
     });
-    std::vector<char> wrong(probes.size(), 0);
+    std::vector<std::size_t> wrong;
+    std::vector<Point_3> beyond;
     for(std::size_t j = 0; j < probes.size(); ++j) {
       const auto& a = answers[j];
       if(Oracle::is_ambiguous(a.oriented_winding_number) || near_rim(probes[j]) || (fv[j] < 0) == a.inside) continue;
-      const double d = CGAL::to_double(a.distance) / diagonal_;
-      m.topology_errors.emplace_back(probes[j], a.inside ? -d : d);
-      wrong[j] = 1;
+      const Vec3 away = sub(probes[j], normalize(nearest[j].first));
+      const double len = norm(away);
+      if(!(len > 0)) continue;
+      wrong.push_back(j);
+      beyond.push_back(user(add_scaled(probes[j], tol_ / len, away)));
     }
-    return wrong;
-  }
-
-  // A handle's or a bridge's normals lie across the input's, and a bubble along a sheet has them
-  // reversed: vertices whose normal (f's gradient) is more than 60 degrees from the input's normal
-  // at their closest point (into `across`) are probed an eighth, a quarter and a half of the
-  // tolerance from the zero set on both sides (a handle may be thinner than the tolerance).
-  template <class Closest>
-  void probe_across(const Current_function& f, const std::vector<Vec3>& x, const Closest& closest, Measurement& m,
-                    std::vector<Fitting_error_location>& found, std::vector<Fitting_error_location>& across)
-  {
-    static constexpr std::array<double, 6> steps{{0.125, 0.25, 0.5, -0.125, -0.25, -0.5}};  // tolerances
-    std::vector<Vec3> direction(x.size());  // f's gradient, unit, where the vertex is across; else zero
-    parallel_for_ranges(x.size(), 256, [&](std::size_t b, std::size_t e) {
-      for(std::size_t i = b; i < e; ++i) {
-        const Value_and_gradient g = f(x[i]);
-        const double gn = std::sqrt(g.gx * g.gx + g.gy * g.gy + g.gz * g.gz);
-        const Vec3 unit{{g.gx / gn, g.gy / gn, g.gz / gn}};
-        direction[i] = gn > 0 && dot(unit, outward_normal(closest[i].second)) < 0.5 ? unit : Vec3{{0, 0, 0}};
-      }
-    });
-    std::vector<std::size_t> from;
-    std::vector<Vec3> probes;
-    for(std::size_t i = 0; i < x.size(); ++i) {
-      if(dot(direction[i], direction[i]) == 0) continue;
-      from.push_back(i);
-      across.push_back(Fitting_error_location{checked_points_[i], 1 - dot(direction[i], outward_normal(closest[i].second))});
-      for(double s : steps) probes.push_back(add_scaled(x[i], s * tol_, direction[i]));
+    const auto beyond_inside = oracle_.are_inside(beyond);
+    std::vector<char> vertex_found(across.size(), 0);
+    for(std::size_t k = 0; k < wrong.size(); ++k) {
+      const std::size_t j = wrong[k];
+      if((beyond_inside[k] != 0) == answers[j].inside) continue;  // no other sheet within a tolerance
+      const double d = CGAL::to_double(answers[j].distance) / diagonal_;
+      m.topology_errors.emplace_back(probes[j], answers[j].inside ? -d : d);
+      vertex_found[j / steps.size()] = 1;
     }
-    const std::vector<char> wrong = add_wrongly_signed(f, probes, m);
-    for(std::size_t k = 0; k < from.size(); ++k)
-      if(std::find(wrong.begin() + std::ptrdiff_t(steps.size() * k), wrong.begin() + std::ptrdiff_t(steps.size() * (k + 1)), char(1)) !=
-         wrong.begin() + std::ptrdiff_t(steps.size() * (k + 1)))
-        found.push_back(across[across.size() - from.size() + k]);
+    for(std::size_t k = 0; k < across.size(); ++k)
+      if(vertex_found[k]) found.push_back(across[k]);
+    return across;
   }
 
   // The input's parts thinner than the tolerance: where the input's other sheet lies, facing,
@@ -1141,7 +1164,7 @@ private:
     std::vector<Fitting_error_location> out;
     auto add = [&](const Vec3& u, double error) {
       const Point_3 p = user(u);
-      out.push_back(Fitting_error_location{{{CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())}}, error});
+      out.push_back(Fitting_error_location{to_array(p), error});
     };
     for(const Candidate& c : m.surface) {
       if(c.error <= tol_) break;
@@ -1190,7 +1213,7 @@ private:
     const Cubic_centers_view view{m.cx.data(), m.cy.data(), m.cz.data(), m.weights.data(), m.size()};
     for(const Vec3& u : inner_points(Current_function{view, m.polynomial})) {
       const Point_3 p = user(u);
-      m.inner_points.push_back({{CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())}});
+      m.inner_points.push_back(to_array(p));
     }
   }
 
