@@ -65,15 +65,15 @@ struct Fitting_topology
   /// and a mesh was checked; empty otherwise. An input has one where it is closed and manifold and
   /// every face separates its inside from its outside (the faces with the inside on both sides,
   /// `Fitting_report::inner_triangles`, at most 0.01% of its area: a few crossing faces leave the
-  /// solid's topology the surface's): an open
-  /// input's caps change its topology by design, and the sheets of a self-intersecting or
-  /// overlapping input count as given, not as the solid they bound. Where it has one, a checked
-  /// mesh that does not keep it does not converge (see `Fitting_options::mesh_check()`).
+  /// solid's topology the surface's): an open input's caps change its topology by design, and the
+  /// sheets of a self-intersecting or overlapping input count as given, not as the solid they
+  /// bound. Where it has one, a checked mesh that does not keep it does not converge (see
+  /// `Fitting_options::mesh_check()`).
   std::optional<bool> kept;
-  /// Where the checked mesh's topology differs from the input's (when `kept` is false): up to 10 of
-  /// its vertices, 2% of the diagonal apart, whose normal lies across the input's there (a handle
-  /// through a wall thinner than the tolerance, a bridge across such a gap, a bubble along a sheet),
-  /// user coordinates; empty if none was found.
+  /// Where the checked mesh's topology differs from the input's (when `kept` is false), up to 10
+  /// points 2% of the diagonal apart, user coordinates: where f's sign was found wrong inside a part
+  /// of the input thinner than the tolerance (a handle through a wall, a bridge across a gap), else
+  /// vertices of the mesh whose normal lies across the input's there; empty if there are neither.
   std::vector<std::array<double, 3>> places;
 };
 

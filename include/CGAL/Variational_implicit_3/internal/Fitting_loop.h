@@ -147,7 +147,11 @@ public:
     if(std::find(separating.begin(), separating.end(), char(1)) == separating.end()) separating.clear();  // all, then
     Surface_sampler sampler(points_, oracle_.triangles(), oracle_.triangle_signs(), separating);
     report_.inner_triangles = oracle_.triangles().size() - sampler.number_of_separating_triangles();
-    keep_topology_ = report_.input.closed_manifold() && inner_area_fraction(separating) <= 1e-4;
+    // A few faces with the inside on both sides leave the solid's topology the surface's: two of
+    // horse's 97k, where four pairs of faces cross (1.6e-5 of its area), and two slivers of
+    // cheburashka's, which has no crossing (1.8e-6); the sheets of beast's limbs through its body
+    // (1.4e-3) do not.
+    keep_topology_ = report_.input.closed_manifold() && sampler.total_area() - sampler.area() <= 1e-4 * sampler.total_area();
     sampler_ = &sampler;
     rim_ = std::make_unique<Point_hash_grid>(rim_radius);
     for(const Vec3& p : sampler.boundary_points(rim_radius / 4)) rim_->insert(p);
@@ -298,15 +302,13 @@ private:
     double max_error = 0, mean_error = 0;  // max_error: the larger of both directions
   };
 
-  bool passes(const Measurement& m) const
+  bool passes(const Measurement& m) const { return within_tolerance(m) && !m.unchecked && m.topology_kept != false; }
+  bool within_tolerance(const Measurement& m) const
   {
-    return m.max_error <= tol_ && m.sign_errors.empty() && m.barely_signed == 0 && !m.unchecked && m.topology_kept != false;
+    return m.max_error <= tol_ && m.sign_errors.empty() && m.barely_signed == 0;
   }
   // Within the tolerance everywhere, but not of the input's topology.
-  bool only_topology_fails(const Measurement& m) const
-  {
-    return m.topology_kept == false && m.max_error <= tol_ && m.sign_errors.empty() && m.barely_signed == 0;
-  }
+  bool only_topology_fails(const Measurement& m) const { return m.topology_kept == false && within_tolerance(m); }
 
   /// \throws Interrupted_error once the caller's cancel flag is raised.
   void poll() const { throw_if_cancelled(options_.cancel_flag()); }
@@ -401,22 +403,6 @@ private:
     std::vector<char> separating(tris.size());
     for(std::size_t t = 0; t < tris.size(); ++t) separating[t] = char(inside[2 * t] != inside[2 * t + 1]);
     return separating;
-  }
-
-  // The share of the input's area on faces with the inside on both sides. A few such faces leave
-  // the solid's topology the surface's: two of horse's 97k, where four pairs of faces cross (1.6e-5
-  // of its area), and two slivers of cheburashka's, which has no crossing (1.8e-6); the sheets of
-  // beast's limbs through its body (1.4e-3) do not. `separating` empty: every face separates.
-  double inner_area_fraction(const std::vector<char>& separating) const
-  {
-    double inner = 0, all = 0;
-    for(std::size_t t = 0; t < oracle_.triangles().size(); ++t) {
-      const auto& tri = oracle_.triangles()[t];
-      const double area = norm(cross(sub(points_[tri[1]], points_[tri[0]]), sub(points_[tri[2]], points_[tri[0]])));
-      all += area;
-      if(!separating.empty() && !separating[t]) inner += area;
-    }
-    return all > 0 ? inner / all : 0.0;
   }
 
   // A closed shell of the input most of whose faces have the inside on both sides (say, a shell inside
@@ -529,8 +515,9 @@ private:
   // Points of the zero set, `x` normalized and `q` the same in user coordinates, measured against the
   // mesh: the largest distance, and those beyond select_fraction * tol as zero-set errors (sorted,
   // worst first). Points whose closest mesh point is near a hole's rim do not count (the zero set
-  // must close the hole).
-  void measure_zero_set_points(const std::vector<Vec3>& x, const std::vector<Point_3>& q, Measurement& m)
+  // must close the hole). Returns the closest points.
+  std::vector<typename Oracle::Point_and_triangle> measure_zero_set_points(const std::vector<Vec3>& x, const std::vector<Point_3>& q,
+                                                                         Measurement& m)
   {
     const auto t_oracle = Clock::now();
     const auto closest = oracle_.closest_points(q);
@@ -545,6 +532,7 @@ private:
     }
     std::stable_sort(m.zero_set_errors.begin(), m.zero_set_errors.end(),
                      [](const Validation_grid::Disagreement& a, const Validation_grid::Disagreement& b) { return a.error > b.error; });
+    return closest;
   }
 
   // Far from the tolerance and no longer getting closer while the centres keep growing: an input
@@ -621,33 +609,25 @@ private:
     const Fitting_topology t = topology_of(checked_points_, checked_triangles_);
     m.topology_kept = t.kept;
     if(t.kept != false) return;
-    std::vector<Vec3> x(checked_points_.size());
-    std::vector<Point_3> q(x.size());
-    for(std::size_t i = 0; i < x.size(); ++i) {
-      q[i] = Point_3(checked_points_[i][0], checked_points_[i][1], checked_points_[i][2]);
-      x[i] = normalize(q[i]);
-    }
-    const auto t_oracle = Clock::now();
-    const auto closest = oracle_.closest_points(q);
-    report_.seconds_oracle += seconds_since(t_oracle);
     std::vector<Fitting_error_location> found;
-    const std::vector<Fitting_error_location> across = probe_across(f, x, closest, m, found);
+    const std::vector<Fitting_error_location> across = probe_across(f, m, found);
     probe_thin_parts(f, m, found);
     for(const auto& l : spread_worst(found.empty() ? across : std::move(found))) m.topology_places.push_back(l.point);
   }
 
   // A handle's or a bridge's normals lie across the input's, and a bubble along a sheet has them
   // reversed. The vertices whose normal (f's gradient) is more than 60 degrees from the input's
-  // normal at their closest point (returned) are probed an eighth, a quarter
-  // and half a tolerance from the zero set on both sides, and a probe becomes a topology error
+  // normal at their closest point (returned) are probed an eighth, a quarter and half a tolerance
+  // from the zero set on both sides, and a probe becomes a topology error
   // where f's sign is not the oracle's inside a thin part of the input: the sign changes again
   // within a tolerance beyond it, away from its closest point. Without that condition the probes
   // also catch the zero set lying within the tolerance but off the input, and their dense
-  // constraints gave cheburashka handles.
-  template <class Closest>
-  std::vector<Fitting_error_location> probe_across(const Current_function& f, const std::vector<Vec3>& x, const Closest& closest,
-                                                   Measurement& m, std::vector<Fitting_error_location>& found)
+  // constraints gave cheburashka handles. The vertices and their closest points are the last
+  // mesh check's (mesh_and_measure()).
+  std::vector<Fitting_error_location> probe_across(const Current_function& f, Measurement& m, std::vector<Fitting_error_location>& found)
   {
+    const std::vector<Vec3>& x = checked_x_;
+    const auto& closest = checked_closest_;
     static constexpr std::array<double, 6> steps{{0.125, 0.25, 0.5, -0.125, -0.25, -0.5}};  // tolerances
     std::vector<Vec3> direction(x.size());  // f's gradient, unit
     std::vector<double> cosine(x.size());  // its cosine with the input's normal
@@ -656,7 +636,7 @@ private:
         const Value_and_gradient g = f(x[i]);
         const double gn = std::sqrt(g.gx * g.gx + g.gy * g.gy + g.gz * g.gz);
         direction[i] = gn > 0 ? Vec3{{g.gx / gn, g.gy / gn, g.gz / gn}} : Vec3{{0, 0, 0}};
-        cosine[i] = gn > 0 ? dot(direction[i], outward_normal(closest[i].second)) : 1.0;
+        cosine[i] = gn > 0 ? dot(direction[i], sampler_->normal(closest[i].second)) : 1.0;
       }
     });
     std::vector<Fitting_error_location> across;
@@ -714,33 +694,12 @@ private:
   {
     thin_parts_found_ = true;
     std::mt19937_64 rng(options_.seed() + 1);  // the fit's own draws stay as they were
-    std::vector<Surface_sample> coarse = sampler_->random_samples(100000, rng);
     std::vector<std::size_t> thin_triangles;
-    thin_midpoints(coarse, &thin_triangles);
+    thin_midpoints(sampler_->random_samples(100000, rng), &thin_triangles);
     std::sort(thin_triangles.begin(), thin_triangles.end());
     thin_triangles.erase(std::unique(thin_triangles.begin(), thin_triangles.end()), thin_triangles.end());
-    double area = 0;
-    for(std::size_t t : thin_triangles) area += triangle_area(t);
-    const double per_area = (std::min)(1 / (tol_ * tol_), 200000 / (std::max)(area, 1e-300));
-    std::vector<Surface_sample> dense;
-    std::uniform_real_distribution<double> u(0.0, 1.0);
-    for(std::size_t t : thin_triangles) {
-      const auto& tri = oracle_.triangles()[t];
-      const Vec3 &a = points_[tri[0]], &b = points_[tri[1]], &c = points_[tri[2]];
-      const Vec3 n = outward_normal(t);
-      for(std::size_t k = 0, count = std::size_t(std::ceil(triangle_area(t) * per_area)); k < count; ++k) {
-        double r1 = u(rng), r2 = u(rng);
-        if(r1 + r2 > 1) { r1 = 1 - r1; r2 = 1 - r2; }
-        dense.push_back(Surface_sample{add_scaled(add_scaled(a, r1, sub(b, a)), r2, sub(c, a)), n});
-      }
-    }
+    const std::vector<Surface_sample> dense = sampler_->samples_on(thin_triangles, tol_, 200000, rng);
     thin_midpoints(dense, nullptr);
-  }
-
-  double triangle_area(std::size_t t) const
-  {
-    const auto& tri = oracle_.triangles()[t];
-    return 0.5 * norm(cross(sub(points_[tri[1]], points_[tri[0]]), sub(points_[tri[2]], points_[tri[0]])));
   }
 
   // The midpoints between `samples` and the input's facing sheet within tol (find_thin_parts())
@@ -756,20 +715,17 @@ private:
     const auto inside = oracle_.are_inside(q);
     const auto other = oracle_.closest_points(q);
     std::vector<Vec3> mid;
-    std::vector<Point_3> thin_samples;
     for(std::size_t i = 0; i < samples.size(); ++i)
       for(std::size_t side = 0; side < 2; ++side)
         for(std::size_t j = steps.size() * i + 2 * side; j < steps.size() * i + 2 * side + 2; ++j) {
           if((inside[j] != 0) == (side == 0)) continue;  // still on this side of the sheet
-          if(dot(outward_normal(other[j].second), samples[i].n) < -0.5) {
+          if(dot(sampler_->normal(other[j].second), samples[i].n) < -0.5) {
             const Vec3 c = normalize(other[j].first);
             mid.push_back({{(samples[i].p[0] + c[0]) / 2, (samples[i].p[1] + c[1]) / 2, (samples[i].p[2] + c[2]) / 2}});
-            thin_samples.push_back(user(samples[i].p));
+            if(triangles) triangles->push_back(samples[i].triangle);
           }
           break;
         }
-    if(triangles)
-      for(const auto& c : oracle_.closest_points(thin_samples)) triangles->push_back(c.second);
     q.clear();
     for(const Vec3& p : mid) q.push_back(user(p));
     const auto answers = oracle_.queries(q);
@@ -804,17 +760,6 @@ private:
   static std::array<double, 3> to_array(const Point_3& p)
   {
     return {{CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())}};
-  }
-
-  // The outward unit normal of input triangle t.
-  Vec3 outward_normal(std::size_t t) const
-  {
-    const auto& tri = oracle_.triangles()[t];
-    const Vec3 &a = points_[tri[0]], &b = points_[tri[1]], &c = points_[tri[2]];
-    Vec3 n = cross(sub(b, a), sub(c, a));
-    const double len = norm(n);
-    for(double& v : n) v *= len > 0 ? double(oracle_.triangle_signs()[t]) / len : 0.0;
-    return n;
   }
 
   // A fit that stops short of the tolerance (a cap, a stall) is judged on its mesh too: the error it
@@ -902,6 +847,8 @@ private:
     ++report_.mesh_checks;
     checked_points_.clear();
     checked_triangles_.clear();
+    checked_x_.clear();
+    checked_closest_.clear();
     const auto t_mesh = Clock::now();
     try {
       mesher_(model, checked_points_, checked_triangles_, options_.cancel_flag());
@@ -916,13 +863,11 @@ private:
     if(checked_points_.empty()) return false;
     std::vector<Point_3> q;
     q.reserve(checked_points_.size());
-    std::vector<Vec3> x;
-    x.reserve(checked_points_.size());
     for(const auto& p : checked_points_) {
       q.push_back(Point_3(p[0], p[1], p[2]));
-      x.push_back(normalize(q.back()));
+      checked_x_.push_back(normalize(q.back()));
     }
-    measure_zero_set_points(x, q, m);
+    checked_closest_ = measure_zero_set_points(checked_x_, q, m);
     return true;
   }
 
@@ -1223,7 +1168,6 @@ private:
   std::vector<Vec3> inner_points(const Current_function& f) const
   {
     const auto& tris = oracle_.triangles();
-    const auto& signs = oracle_.triangle_signs();
     std::vector<std::vector<std::size_t>> by_part(oracle_.parts().size());
     for(std::size_t t = 0; t < tris.size(); ++t) by_part[oracle_.part(t)].push_back(t);
     std::vector<Vec3> out;
@@ -1235,10 +1179,8 @@ private:
       for(std::size_t k = 0; k < faces.size(); k += step) {
         const auto& t = tris[faces[k]];
         const Vec3 &a = points_[t[0]], &b = points_[t[1]], &c = points_[t[2]];
-        Vec3 n = cross(sub(b, a), sub(c, a));
-        const double len = norm(n);
-        if(!(len > 0)) continue;
-        for(double& x : n) x *= signs[faces[k]] / len;
+        const Vec3& n = sampler_->normal(faces[k]);
+        if(dot(n, n) == 0) continue;  // degenerate
         const Vec3 centre{{(a[0] + b[0] + c[0]) / 3, (a[1] + b[1] + c[1]) / 3, (a[2] + b[2] + c[2]) / 3}};
         for(double depth : {delta_, delta_ / 4, 4 * tol_, tol_}) {
           const Vec3 p = add_scaled(centre, -depth, n);
@@ -1260,6 +1202,8 @@ private:
   Zero_set_mesher mesher_;
   std::vector<std::array<double, 3>> checked_points_;  // the last mesh check's mesh
   std::vector<std::array<std::size_t, 3>> checked_triangles_;
+  std::vector<Vec3> checked_x_;  // its vertices, normalized, and their closest points of the input
+  std::vector<typename Oracle::Point_and_triangle> checked_closest_;
   bool keep_topology_ = false;  // the input has a topology the checked meshes must keep (Fitting_topology::kept)
   bool thin_parts_found_ = false;
   std::vector<std::pair<Vec3, double>> thin_midpoints_;  // and their exact signed distances (find_thin_parts())

@@ -44,6 +44,7 @@ struct Surface_sample
 {
   Vec3 p;
   Vec3 n;
+  std::size_t triangle = 0;  ///< the triangle it lies on
 };
 
 class Surface_sampler
@@ -69,6 +70,7 @@ public:
       const double len = norm(n);
       if(separating_[t]) total += 0.5 * len;  // a sheet that bounds nothing gets no samples
       cumulative_area_[t] = total;
+      total_area_ += 0.5 * len;
       const double s = (len > 0 ? double(signs[t]) / len : 0.0);
       normals_[t] = {{n[0] * s, n[1] * s, n[2] * s}};
     }
@@ -76,7 +78,9 @@ public:
     find_feature_edges(crease_angle_degrees);
   }
 
-  double area() const { return area_; }
+  double area() const { return area_; }  ///< of the separating triangles (those sampled)
+  double total_area() const { return total_area_; }  ///< of every triangle
+  const Vec3& normal(std::size_t t) const { return normals_[t]; }  ///< triangle t's outward unit normal (0 if degenerate)
 
   /// Triangles that bound the solid (see the constructor).
   std::size_t number_of_separating_triangles() const
@@ -97,14 +101,23 @@ public:
       std::size_t t = std::size_t(std::lower_bound(cumulative_area_.begin(), cumulative_area_.end(), a) - cumulative_area_.begin());
       t = (std::min)(t, triangles_.size() - 1);
       while(!separating_[t] && t > 0) --t;  // equal cumulative areas: the sampled triangle precedes
-      double r1 = u(rng), r2 = u(rng);
-      if(r1 + r2 > 1) { r1 = 1 - r1; r2 = 1 - r2; }
-      const auto& tri = triangles_[t];
-      const Vec3& A = points_[tri[0]];
-      Vec3 p = add_scaled(A, r1, sub(points_[tri[1]], A));
-      p = add_scaled(p, r2, sub(points_[tri[2]], A));
-      out.push_back({p, normals_[t]});
+      out.push_back(random_point_on(t, rng));
     }
+    return out;
+  }
+
+  /// Random points on `triangles`, about one per `spacing`^2 of each one's area (at least one), or
+  /// proportionally fewer where that would exceed `limit` in all.
+  template <class Rng>
+  std::vector<Surface_sample> samples_on(const std::vector<std::size_t>& triangles, double spacing, std::size_t limit, Rng& rng) const
+  {
+    double area = 0;
+    for(std::size_t t : triangles) area += triangle_area(t);
+    const double per_area = (std::min)(1 / (spacing * spacing), double(limit) / (std::max)(area, 1e-300));
+    std::vector<Surface_sample> out;
+    for(std::size_t t : triangles)
+      for(std::size_t k = 0, count = std::size_t(std::ceil(triangle_area(t) * per_area)); k < count; ++k)
+        out.push_back(random_point_on(t, rng));
     return out;
   }
 
@@ -114,13 +127,13 @@ public:
   {
     std::vector<Surface_sample> out;
     if(vertex_triangle_.size() <= limit) {
-      for(std::size_t v = 0; v < vertex_triangle_.size(); ++v) out.push_back({points_[vertex_triangle_[v].first], normals_[vertex_triangle_[v].second]});
+      for(std::size_t v = 0; v < vertex_triangle_.size(); ++v) out.push_back({points_[vertex_triangle_[v].first], normals_[vertex_triangle_[v].second], vertex_triangle_[v].second});
       return out;
     }
     std::uniform_int_distribution<std::size_t> pick(0, vertex_triangle_.size() - 1);
     for(std::size_t i = 0; i < limit; ++i) {
       const auto& vt = vertex_triangle_[pick(rng)];
-      out.push_back({points_[vt.first], normals_[vt.second]});
+      out.push_back({points_[vt.first], normals_[vt.second], vt.second});
     }
     return out;
   }
@@ -169,6 +182,24 @@ public:
   }
 
 private:
+  double triangle_area(std::size_t t) const
+  {
+    const auto& tri = triangles_[t];
+    return 0.5 * norm(cross(sub(points_[tri[1]], points_[tri[0]]), sub(points_[tri[2]], points_[tri[0]])));
+  }
+
+  // A uniformly random point of triangle t.
+  template <class Rng>
+  Surface_sample random_point_on(std::size_t t, Rng& rng) const
+  {
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    double r1 = u(rng), r2 = u(rng);
+    if(r1 + r2 > 1) { r1 = 1 - r1; r2 = 1 - r2; }
+    const auto& tri = triangles_[t];
+    const Vec3& A = points_[tri[0]];
+    return {add_scaled(add_scaled(A, r1, sub(points_[tri[1]], A)), r2, sub(points_[tri[2]], A)), normals_[t], t};
+  }
+
   struct Edge
   {
     std::size_t a, b, t;  // endpoints (indices into points_) and one incident triangle
@@ -185,7 +216,7 @@ private:
       std::size_t e = std::size_t(std::lower_bound(cumulative.begin(), cumulative.end(), u(rng) * cumulative.back()) - cumulative.begin());
       e = (std::min)(e, edges.size() - 1);
       const Vec3& a = points_[edges[e].a];
-      out.push_back({add_scaled(a, u(rng), sub(points_[edges[e].b], a)), normals_[edges[e].t]});
+      out.push_back({add_scaled(a, u(rng), sub(points_[edges[e].b], a)), normals_[edges[e].t], edges[e].t});
     }
     return out;
   }
@@ -222,7 +253,7 @@ private:
   std::vector<char> separating_;
   std::vector<Vec3> normals_;
   std::vector<double> cumulative_area_;
-  double area_ = 0;
+  double area_ = 0, total_area_ = 0;
   std::vector<std::pair<std::size_t, std::size_t>> vertex_triangle_;
   std::vector<Edge> creases_, boundary_;
   std::vector<double> crease_length_;
