@@ -2,7 +2,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
 // Far-field evaluation (issue 6): single-point evaluations per second of the far field
-// (internal/Chebyshev_far_field.h) against direct summation (the SIMD kernels) in the same run, with
+// (internal/Interpolant/Chebyshev_far_field.h) against direct summation (the SIMD kernels) in the same run, with
 // the build's time and memory and the measured maximum error, at N = 2k ... 200k centres, and on
 // models read from .vif files. See benchmark/README.md, section "Far-field evaluation".
 //
@@ -16,8 +16,8 @@
 // ask), half uniform in the bounding sphere.
 
 #include <CGAL/Variational_implicit_3/IO.h>
-#include <CGAL/Variational_implicit_3/internal/Chebyshev_far_field.h>
-#include <CGAL/Variational_implicit_3/internal/cubic_kernel_sum.h>
+#include <CGAL/Variational_implicit_3/internal/Interpolant/Chebyshev_far_field.h>
+#include <CGAL/Variational_implicit_3/internal/Interpolant/cubic_kernel_sum.h>
 
 #include <algorithm>
 #include <chrono>

@@ -19,8 +19,8 @@
 //   the centres; the cost of a direct sum does not depend on where it is taken.
 
 #include <CGAL/Variational_implicit_3/IO.h>
-#include <CGAL/Variational_implicit_3/internal/Fitting_loop.h>
-#include <CGAL/Variational_implicit_3/internal/Iterative_cubic_rbf_solver.h>
+#include <CGAL/Variational_implicit_3/internal/Fitting/Fitting_loop.h>
+#include <CGAL/Variational_implicit_3/internal/Interpolant/Iterative_cubic_rbf_solver.h>
 #include <CGAL/Variational_implicit_3/internal/parallel.h>
 #include <CGAL/Variational_implicit_3/internal/thread_limit.h>
 

@@ -6,7 +6,7 @@
 // See benchmark/README.md, section "Interpolant", for how to run it and what was measured.
 
 #include <CGAL/Variational_implicit_function_3.h>
-#include <CGAL/Variational_implicit_3/internal/Dense_cubic_rbf_solver.h>
+#include <CGAL/Variational_implicit_3/internal/Interpolant/Dense_cubic_rbf_solver.h>
 #include <CGAL/Variational_implicit_3/internal/thread_limit.h>
 
 #include <benchmark/benchmark.h>

@@ -15,8 +15,8 @@
 // preconditioner's subdomain size (at every N) and core size.
 
 #include <CGAL/Variational_implicit_3/read_triangle_soup.h>
-#include <CGAL/Variational_implicit_3/internal/Dense_cubic_rbf_solver.h>
-#include <CGAL/Variational_implicit_3/internal/Iterative_cubic_rbf_solver.h>
+#include <CGAL/Variational_implicit_3/internal/Interpolant/Dense_cubic_rbf_solver.h>
+#include <CGAL/Variational_implicit_3/internal/Interpolant/Iterative_cubic_rbf_solver.h>
 
 #include <algorithm>
 #include <chrono>

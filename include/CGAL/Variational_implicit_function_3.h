@@ -10,12 +10,12 @@
 #include <CGAL/Variational_implicit_3/Cubic_rbf_model.h>
 #include <CGAL/Variational_implicit_3/Evaluation_options.h>
 #include <CGAL/Variational_implicit_3/exceptions.h>
-#include <CGAL/Variational_implicit_3/internal/Chebyshev_far_field.h>
+#include <CGAL/Variational_implicit_3/internal/Interpolant/Chebyshev_far_field.h>
 #include <CGAL/Variational_implicit_3/internal/morton_order.h>
-#include <CGAL/Variational_implicit_3/internal/cubic_sum_in_halves.h>
-#include <CGAL/Variational_implicit_3/internal/cubic_kernel_sum.h>
+#include <CGAL/Variational_implicit_3/internal/Interpolant/cubic_sum_in_halves.h>
+#include <CGAL/Variational_implicit_3/internal/Interpolant/cubic_kernel_sum.h>
 #include <CGAL/Variational_implicit_3/Interpolation_report.h>
-#include <CGAL/Variational_implicit_3/internal/interpolate_constraints.h>
+#include <CGAL/Variational_implicit_3/internal/Interpolant/interpolate_constraints.h>
 #include <CGAL/Variational_implicit_3/internal/parallel.h>
 
 #include <CGAL/Algebraic_structure_traits.h>

@@ -10,7 +10,7 @@
 #include <CGAL/Variational_implicit_3/Fitting_options.h>
 #include <CGAL/Variational_implicit_3/Mesh_oracle_3.h>
 #include <CGAL/Variational_implicit_3/exceptions.h>
-#include <CGAL/Variational_implicit_3/internal/Fitting_loop.h>
+#include <CGAL/Variational_implicit_3/internal/Fitting/Fitting_loop.h>
 #include <CGAL/Variational_implicit_3/mesh_implicit_surface.h>
 #include <CGAL/Variational_implicit_function_3.h>
 

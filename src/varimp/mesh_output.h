@@ -11,7 +11,7 @@
 #include <CGAL/Variational_implicit_3/mesh_implicit_surface.h>
 #include <CGAL/Variational_implicit_function_3.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
-#include <CGAL/Variational_implicit_3/internal/mesh_file_checks.h>
+#include <CGAL/Variational_implicit_3/internal/Reading/mesh_file_checks.h>
 #include <CGAL/Variational_implicit_3/internal/thread_limit.h>
 
 #include <string>

@@ -50,6 +50,15 @@ add_test(NAME install.find_package_and_link
      '${VARIMP_CONSUMER_DIR}/build/consumer'")
 set_tests_properties(install.find_package_and_link PROPERTIES LABELS install)
 
+# The headers include only what the overview of the parts allows and none is too long
+# (cmake/check_layout.cmake), and the check fails on a tree that breaks it.
+add_test(NAME layout.headers_follow_the_parts
+  COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${PROJECT_SOURCE_DIR}/cmake/check_layout.cmake)
+add_test(NAME layout.check_rejects_forbidden_includes_and_long_headers
+  COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -DWORK=${CMAKE_BINARY_DIR}/layout-check-test
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/layout_check_rejects.cmake)
+set_tests_properties(layout.headers_follow_the_parts layout.check_rejects_forbidden_includes_and_long_headers PROPERTIES LABELS layout)
+
 # A kernel without a square root (Epeck) is refused at compile time with a message that says why.
 add_test(NAME compile.refuses_exact_constructions_kernel
   COMMAND ${CMAKE_CXX_COMPILER} -std=c++17 -fsyntax-only -I${PROJECT_SOURCE_DIR}/include -I${EIGEN3_INCLUDE_DIR}

@@ -3,7 +3,7 @@
 // single solve; coincident points fall back to LU; the side conditions hold.
 #include "interpolant_test_data.h"
 
-#include <CGAL/Variational_implicit_3/internal/Dense_cubic_rbf_solver.h>
+#include <CGAL/Variational_implicit_3/internal/Interpolant/Dense_cubic_rbf_solver.h>
 
 #include <gtest/gtest.h>
 

@@ -1,12 +1,12 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Far-field evaluation (internal/Chebyshev_far_field.h) against direct summation: the error bound on
+// Far-field evaluation (internal/Interpolant/Chebyshev_far_field.h) against direct summation: the error bound on
 // random and fitted-like models, near and far from the centres and on them, degenerate layouts of
 // the centres, bounds too tight to interpolate, and the functor's paths (the switch after a number
 // of calls, forced, exact, concurrent first calls).
 #include "interpolant_test_data.h"
 
 #include <CGAL/Variational_implicit_function_3.h>
-#include <CGAL/Variational_implicit_3/internal/Chebyshev_far_field.h>
+#include <CGAL/Variational_implicit_3/internal/Interpolant/Chebyshev_far_field.h>
 
 #include <gtest/gtest.h>
 

@@ -5,9 +5,9 @@
 #include "interpolant_test_data.h"
 
 #include <CGAL/Variational_implicit_3/exceptions.h>
-#include <CGAL/Variational_implicit_3/internal/Cubic_rbf_solver.h>
-#include <CGAL/Variational_implicit_3/internal/Packed_symmetric_matrix.h>
-#include <CGAL/Variational_implicit_3/internal/symmetric_cubic_product.h>
+#include <CGAL/Variational_implicit_3/internal/Interpolant/Cubic_rbf_solver.h>
+#include <CGAL/Variational_implicit_3/internal/Interpolant/Packed_symmetric_matrix.h>
+#include <CGAL/Variational_implicit_3/internal/Interpolant/symmetric_cubic_product.h>
 
 #include <gtest/gtest.h>
 

@@ -112,7 +112,7 @@ TEST(HostileMeshFiles, OffWithCommentsColoursAndHomogeneousCoordinatesReads)
   EXPECT_NEAR(half.facts.signed_volume, 1.0 / 48, 1e-15);
 }
 
-// ASCII OFF is read by the package (internal/read_OFF_soup.h). Found by fuzz_mesh: a COFF vertex line
+// ASCII OFF is read by the package (internal/Reading/read_OFF_soup.h). Found by fuzz_mesh: a COFF vertex line
 // with fewer entries than its colour made CGAL's scanner index an empty vector (undefined behaviour).
 // The fuzzer's input, byte for byte.
 TEST(HostileMeshFiles, OffColourLineTooShort)
@@ -150,7 +150,7 @@ TEST(HostileMeshFiles, NonFiniteCoordinateInObjNamesTheLine)
   }
 }
 
-// PLY is read by the package (internal/read_PLY_soup.h): CGAL 5.5's reader trusts the file.
+// PLY is read by the package (internal/Reading/read_PLY_soup.h): CGAL 5.5's reader trusts the file.
 TEST(HostileMeshFiles, PlyReadsAsciiAndBothBinaryByteOrders)
 {
   const std::string ascii = "ply\nformat ascii 1.0\ncomment a tetrahedron\nelement vertex 4\nproperty float x\n"

@@ -1,12 +1,12 @@
 // Copyright (c) 2026 The Variational_implicit_3 developers.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// Single-point sums on two cores (internal/cubic_sum_in_halves.h, internal/Pair_worker.h): the same
+// Single-point sums on two cores (internal/Interpolant/cubic_sum_in_halves.h, internal/Interpolant/Pair_worker.h): the same
 // bits whichever thread sums which half, under any thread limit and with concurrent callers, and
 // the functor's batch evaluation equal to its single-point calls.
 
 #include <CGAL/Variational_implicit_function_3.h>
-#include <CGAL/Variational_implicit_3/internal/cubic_sum_in_halves.h>
+#include <CGAL/Variational_implicit_3/internal/Interpolant/cubic_sum_in_halves.h>
 
 #include <gtest/gtest.h>
 

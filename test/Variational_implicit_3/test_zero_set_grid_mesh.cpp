@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The fit's grid extraction of a zero set (internal/Zero_set_grid_mesh.h): closed, consistently
+// The fit's grid extraction of a zero set (internal/Fitting/Zero_set_grid_mesh.h): closed, consistently
 // oriented 2-manifolds with the zero set's Euler characteristic, vertices on the zero set, and the
 // closure that repairs what the slope bound misses.
-#include <CGAL/Variational_implicit_3/internal/Zero_set_grid_mesh.h>
+#include <CGAL/Variational_implicit_3/internal/Fitting/Zero_set_grid_mesh.h>
 
 #include <gtest/gtest.h>
 

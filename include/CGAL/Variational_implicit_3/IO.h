@@ -18,7 +18,7 @@
 
 #include <CGAL/Variational_implicit_3/Cubic_rbf_model.h>
 #include <CGAL/Variational_implicit_3/exceptions.h>
-#include <CGAL/Variational_implicit_3/internal/interpolate_constraints.h>
+#include <CGAL/Variational_implicit_3/internal/Interpolant/interpolate_constraints.h>
 #include <CGAL/Variational_implicit_function_3.h>
 
 #include <algorithm>

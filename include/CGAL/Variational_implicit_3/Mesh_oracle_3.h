@@ -11,10 +11,10 @@
 #include <CGAL/Variational_implicit_3/Mesh_oracle_options.h>
 #include <CGAL/Variational_implicit_3/exceptions.h>
 #include <CGAL/Variational_implicit_3/read_triangle_soup.h>
-#include <CGAL/Variational_implicit_3/internal/Closest_point_tree.h>
-#include <CGAL/Variational_implicit_3/internal/Fast_winding_number.h>
+#include <CGAL/Variational_implicit_3/internal/Oracle/Closest_point_tree.h>
+#include <CGAL/Variational_implicit_3/internal/Oracle/Fast_winding_number.h>
 #include <CGAL/Variational_implicit_3/internal/morton_order.h>
-#include <CGAL/Variational_implicit_3/internal/Part_nesting.h>
+#include <CGAL/Variational_implicit_3/internal/Oracle/Part_nesting.h>
 #include <CGAL/Variational_implicit_3/internal/Soup_topology.h>
 
 #include <CGAL/AABB_traits.h>

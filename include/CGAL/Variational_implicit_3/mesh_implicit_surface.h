@@ -9,7 +9,7 @@
 #define CGAL_VARIATIONAL_IMPLICIT_3_MESH_IMPLICIT_SURFACE_H
 
 #include <CGAL/Variational_implicit_3/exceptions.h>
-#include <CGAL/Variational_implicit_3/internal/Zero_set_surface_3.h>
+#include <CGAL/Variational_implicit_3/internal/Meshing/Zero_set_surface_3.h>
 #include <CGAL/Variational_implicit_3/internal/cancel_flag.h>
 #include <CGAL/Variational_implicit_function_3.h>
 

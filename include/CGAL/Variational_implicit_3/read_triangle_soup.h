@@ -10,9 +10,9 @@
 
 #include <CGAL/Variational_implicit_3/exceptions.h>
 #include <CGAL/Variational_implicit_3/internal/Soup_topology.h>
-#include <CGAL/Variational_implicit_3/internal/mesh_file_checks.h>
-#include <CGAL/Variational_implicit_3/internal/read_OFF_soup.h>
-#include <CGAL/Variational_implicit_3/internal/read_PLY_soup.h>
+#include <CGAL/Variational_implicit_3/internal/Reading/mesh_file_checks.h>
+#include <CGAL/Variational_implicit_3/internal/Reading/read_OFF_soup.h>
+#include <CGAL/Variational_implicit_3/internal/Reading/read_PLY_soup.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/IO/polygon_soup_io.h>

@@ -1,6 +1,11 @@
 // Copyright (c) 2026 The Variational_implicit_3 developers.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
+// The oracle part (internal/Oracle/): what Mesh_oracle_3 answers with — closest points
+// (Closest_point_tree.h), fast winding numbers (Fast_winding_number.h) and the orientation of closed
+// shells by their nesting (Part_nesting.h). It may use internal/ itself and the public soup and
+// oracle-option headers, nothing of the interpolant or the fitting loop.
+//
 // Internal: a flat bounding-box hierarchy over triangles for closest-point queries in double precision
 // (Ericson's closest point on a triangle; nearer child first; pruning by box distance). It answers the
 // same question as CGAL::AABB_tree::closest_point_and_primitive, about 10-30x faster on random points

@@ -11,9 +11,9 @@
 #include <CGAL/Variational_implicit_3/Cubic_rbf_model.h>
 #include <CGAL/Variational_implicit_3/Interpolation_report.h>
 #include <CGAL/Variational_implicit_3/exceptions.h>
-#include <CGAL/Variational_implicit_3/internal/Cubic_rbf_solver.h>
+#include <CGAL/Variational_implicit_3/internal/Interpolant/Cubic_rbf_solver.h>
 #include <CGAL/Variational_implicit_3/internal/Point_hash_grid.h>
-#include <CGAL/Variational_implicit_3/internal/cubic_kernel_sum.h>
+#include <CGAL/Variational_implicit_3/internal/Interpolant/cubic_kernel_sum.h>
 
 #include <algorithm>
 #include <array>

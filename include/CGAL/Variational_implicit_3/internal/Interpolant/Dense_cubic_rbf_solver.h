@@ -32,7 +32,7 @@
 #define CGAL_VARIATIONAL_IMPLICIT_3_INTERNAL_DENSE_CUBIC_RBF_SOLVER_H
 
 #include <CGAL/Variational_implicit_3/exceptions.h>
-#include <CGAL/Variational_implicit_3/internal/cubic_kernel_sum.h>
+#include <CGAL/Variational_implicit_3/internal/Interpolant/cubic_kernel_sum.h>
 #include <CGAL/Variational_implicit_3/internal/parallel.h>
 
 #include <CGAL/assertions.h>

@@ -21,7 +21,7 @@
 
 #include <CGAL/Variational_implicit_3/Mesh_oracle_options.h>
 #include <CGAL/Variational_implicit_3/read_triangle_soup.h>
-#include <CGAL/Variational_implicit_3/internal/Fast_winding_number.h>
+#include <CGAL/Variational_implicit_3/internal/Oracle/Fast_winding_number.h>
 #include <CGAL/Variational_implicit_3/internal/Soup_topology.h>
 
 #include <CGAL/Bbox_3.h>

@@ -10,8 +10,8 @@
 #ifndef CGAL_VARIATIONAL_IMPLICIT_3_INTERNAL_CUBIC_SUM_IN_HALVES_H
 #define CGAL_VARIATIONAL_IMPLICIT_3_INTERNAL_CUBIC_SUM_IN_HALVES_H
 
-#include <CGAL/Variational_implicit_3/internal/Pair_worker.h>
-#include <CGAL/Variational_implicit_3/internal/cubic_kernel_sum.h>
+#include <CGAL/Variational_implicit_3/internal/Interpolant/Pair_worker.h>
+#include <CGAL/Variational_implicit_3/internal/Interpolant/cubic_kernel_sum.h>
 
 #include <cstddef>
 

@@ -12,7 +12,7 @@
 #ifndef CGAL_VARIATIONAL_IMPLICIT_3_INTERNAL_VALIDATION_GRID_H
 #define CGAL_VARIATIONAL_IMPLICIT_3_INTERNAL_VALIDATION_GRID_H
 
-#include <CGAL/Variational_implicit_3/internal/Surface_sampler.h>
+#include <CGAL/Variational_implicit_3/internal/Fitting/Surface_sampler.h>
 #include <CGAL/Variational_implicit_3/internal/parallel.h>
 
 #include <algorithm>

@@ -35,8 +35,8 @@
 #ifndef CGAL_VARIATIONAL_IMPLICIT_3_INTERNAL_CHEBYSHEV_FAR_FIELD_H
 #define CGAL_VARIATIONAL_IMPLICIT_3_INTERNAL_CHEBYSHEV_FAR_FIELD_H
 
-#include <CGAL/Variational_implicit_3/internal/chebyshev_contraction.h>
-#include <CGAL/Variational_implicit_3/internal/cubic_kernel_sum.h>
+#include <CGAL/Variational_implicit_3/internal/Interpolant/chebyshev_contraction.h>
+#include <CGAL/Variational_implicit_3/internal/Interpolant/cubic_kernel_sum.h>
 #include <CGAL/Variational_implicit_3/internal/parallel.h>
 
 #include <algorithm>

@@ -15,7 +15,7 @@
 #ifndef CGAL_VARIATIONAL_IMPLICIT_3_INTERNAL_SYMMETRIC_CUBIC_PRODUCT_H
 #define CGAL_VARIATIONAL_IMPLICIT_3_INTERNAL_SYMMETRIC_CUBIC_PRODUCT_H
 
-#include <CGAL/Variational_implicit_3/internal/cubic_kernel_sum.h>
+#include <CGAL/Variational_implicit_3/internal/Interpolant/cubic_kernel_sum.h>
 #include <CGAL/Variational_implicit_3/internal/parallel.h>
 #include <CGAL/Variational_implicit_3/internal/simd_level.h>
 

@@ -1,6 +1,15 @@
 // Copyright (c) 2026 The Variational_implicit_3 developers.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
+// The interpolant part (internal/Interpolant/): the cubic RBF system and its solvers (dense:
+// Dense_cubic_rbf_solver.h, Packed_symmetric_matrix.h; iterative: Iterative_cubic_rbf_solver.h with
+// Schwarz_preconditioner.h and symmetric_cubic_product.h), the kernel sums that evaluate a function
+// (cubic_kernel_sum.h; on two cores for one point: cubic_sum_in_halves.h, Pair_worker.h), the far
+// field for batches and meshing (Chebyshev_far_field.h, chebyshev_contraction.h), and interpolation
+// of scattered constraints (interpolate_constraints.h). It may use internal/ itself and the public
+// data headers (the model, the exceptions, the interpolation report), nothing of the oracle or the
+// fitting loop.
+//
 // The solver the fitting loop and interpolate() use: the dense solver while the constraints are few
 // (its factor is extended between solves), the
 // iterative one once they exceed `dense_limit`, started from the dense solver's last weights. The
@@ -9,8 +18,8 @@
 #ifndef CGAL_VARIATIONAL_IMPLICIT_3_INTERNAL_CUBIC_RBF_SOLVER_H
 #define CGAL_VARIATIONAL_IMPLICIT_3_INTERNAL_CUBIC_RBF_SOLVER_H
 
-#include <CGAL/Variational_implicit_3/internal/Dense_cubic_rbf_solver.h>
-#include <CGAL/Variational_implicit_3/internal/Iterative_cubic_rbf_solver.h>
+#include <CGAL/Variational_implicit_3/internal/Interpolant/Dense_cubic_rbf_solver.h>
+#include <CGAL/Variational_implicit_3/internal/Interpolant/Iterative_cubic_rbf_solver.h>
 
 #include <algorithm>
 #include <array>

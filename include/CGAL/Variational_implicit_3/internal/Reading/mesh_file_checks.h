@@ -1,6 +1,10 @@
 // Copyright (c) 2026 The Variational_implicit_3 developers.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
+// The reading part (internal/Reading/): the package's own ASCII OFF and PLY readers
+// (read_OFF_soup.h, read_PLY_soup.h) and the checks around CGAL's (this header), behind
+// read_triangle_soup.h. It may use internal/ itself and the exceptions.
+//
 // Checks of a mesh file around CGAL's readers, for messages that name what to fix:
 // - before: an OFF header's counts against what the file's bytes can hold. CGAL 5.5's OFF reader
 //   resizes its arrays to the counts the header announces (a 2-billion face count: std::bad_alloc)

@@ -16,7 +16,7 @@
 #define CGAL_VARIATIONAL_IMPLICIT_3_INTERNAL_READ_OFF_SOUP_H
 
 #include <CGAL/Variational_implicit_3/exceptions.h>
-#include <CGAL/Variational_implicit_3/internal/mesh_file_checks.h>
+#include <CGAL/Variational_implicit_3/internal/Reading/mesh_file_checks.h>
 
 #include <array>
 #include <charconv>

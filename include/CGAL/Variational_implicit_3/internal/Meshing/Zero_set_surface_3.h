@@ -1,6 +1,10 @@
 // Copyright (c) 2026 The Variational_implicit_3 developers.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
+// The meshing part (internal/Meshing/): what the public meshing headers (mesh_implicit_surface.h,
+// mesh_implicit.h) hand to CGAL's meshers. It may use internal/ itself; the function it meshes comes
+// through the public functor's interface only.
+//
 // CGAL's Implicit_surface_3 for Surface_mesher, with an intersection oracle that uses the function's
 // values, not only their signs. Surface_mesher finds each surface point on a Voronoi edge by
 // bisection (Implicit_surface_oracle_3), evaluating the function at the edge's ends twice and then

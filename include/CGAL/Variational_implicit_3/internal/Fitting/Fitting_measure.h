@@ -1,0 +1,267 @@
+// Copyright (c) 2026 The Variational_implicit_3 developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The loop's measurement of a function against the input, both ways: fresh random samples of the
+// input (its distance to the zero set, |f| / |grad f|) and of the volume (f's sign against the
+// oracle's), the validation grid's nodes (Validation_grid.h) and the zero set's own points (grid-edge
+// crossings and points on rays from the meshers' seeds, measured against the input).
+
+#ifndef CGAL_VARIATIONAL_IMPLICIT_3_INTERNAL_FITTING_MEASURE_H
+#define CGAL_VARIATIONAL_IMPLICIT_3_INTERNAL_FITTING_MEASURE_H
+
+#include <CGAL/Variational_implicit_3/internal/Fitting/Fitting_context.h>
+#include <CGAL/Variational_implicit_3/internal/Fitting/Measurement.h>
+#include <CGAL/Variational_implicit_3/internal/Fitting/Validation_grid.h>
+#include <CGAL/Variational_implicit_3/internal/parallel.h>
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <random>
+#include <vector>
+
+namespace CGAL {
+namespace Variational_implicit_3 {
+namespace internal {
+
+template <class Oracle>
+class Fitting_measure
+{
+  typedef Fitting_context<Oracle> Context;
+  typedef typename Oracle::Point_3 Point_3;
+  typedef typename Context::Clock Clock;
+
+public:
+  /// Builds the validation grid of exact signed distances: the input's box with a 3% margin, 64
+  /// cells along its longest side (the context's sampler must be set).
+  explicit Fitting_measure(Context& context) : c_(context)
+  {
+    Vec3 lo = c_.points.front(), hi = c_.points.front();
+    for(const Vec3& p : c_.points)
+      for(int k = 0; k < 3; ++k) {
+        lo[k] = (std::min)(lo[k], p[k]);
+        hi[k] = (std::max)(hi[k], p[k]);
+      }
+    for(int k = 0; k < 3; ++k) {
+      lo[k] -= 0.03;
+      hi[k] += 0.03;
+    }
+    grid_ = std::make_unique<Validation_grid>(lo, hi, 64, [&](const std::vector<Vec3>& nodes, std::vector<double>& sd,
+                                                                std::vector<char>& trusted) {
+      const auto answers = c_.oracle.queries(c_.user(nodes));
+      sd.resize(nodes.size());
+      trusted.resize(nodes.size());
+      for(std::size_t i = 0; i < nodes.size(); ++i) {
+        const double d = CGAL::to_double(answers[i].distance) / c_.diagonal;
+        sd[i] = answers[i].inside ? -d : d;
+        trusted[i] = d > c_.tol && !Oracle::is_ambiguous(answers[i].oriented_winding_number) && !c_.near_rim(nodes[i]);
+      }
+    });
+  }
+
+  /// Measures f (of `centers` centres): fresh random samples of the input and of the volume, and,
+  /// unless `same_f` already holds them (a measurement of this very f), the validation grid's nodes
+  /// and the zero set's points, which do not depend on the random draw.
+  Measurement operator()(const Current_function& f, std::size_t centers, const Measurement* same_f = nullptr)
+  {
+    std::mt19937_64& rng = c_.rng;
+    Fitting_report& report = c_.report;
+    const Surface_sampler& sampler = *c_.sampler;
+    // Fresh samples every iteration: the constraints were chosen on earlier ones, so the error
+    // measured here is not biased low by them.
+    const auto t_oracle = Clock::now();
+    std::vector<Surface_sample> s = sampler.random_samples((std::min)(std::max<std::size_t>(20000, 4 * centers), std::size_t(80000)), rng);
+    const auto v = sampler.vertex_samples(100000, rng);  // all of them, up to 100k: one stray vertex is an error too
+    const auto cr = sampler.crease_samples(sampler.number_of_crease_edges() > 0 ? 5000 : 0, rng);
+    s.insert(s.end(), v.begin(), v.end());
+    s.insert(s.end(), cr.begin(), cr.end());
+    std::vector<Candidate> surface;
+    surface.reserve(s.size());
+    for(const Surface_sample& x : s)
+      if(!c_.near_rim(x.p)) surface.push_back(Candidate{x.p, x.n, 0, 0});
+
+    // Volume samples: uniform in the meshers' bounding sphere, and in a band around the surface.
+    std::vector<Vec3> volume;
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    const double r = Context::sphere_radius;
+    while(volume.size() < 10000) {
+      const Vec3 p{{u(rng), u(rng), u(rng)}};
+      if(dot(p, p) <= 1) volume.push_back({{p[0] * r, p[1] * r, p[2] * r}});
+    }
+    for(const Surface_sample& x : sampler.random_samples(10000, rng)) {
+      const double t = u(rng) * 3 * c_.delta;
+      volume.push_back(add_scaled(x.p, t, x.n));
+    }
+    const auto answers = c_.oracle.queries(c_.user(volume));
+    report.seconds_oracle += Context::seconds_since(t_oracle);
+
+    const auto t_eval = Clock::now();
+    parallel_for_ranges(surface.size(), 64, [&](std::size_t b, std::size_t e) {
+      c_.poll();  // evaluations take seconds at 50k centres: stop within a chunk
+      for(std::size_t i = b; i < e; ++i) {
+        const Value_and_gradient g = f(surface[i].p);
+        const double gn = std::sqrt(g.gx * g.gx + g.gy * g.gy + g.gz * g.gz);
+        surface[i].gradient_norm = gn;
+        surface[i].error = std::abs(g.value) / (std::max)(gn, 1e-12);
+      }
+    });
+    std::vector<double> fv(volume.size());
+    parallel_for_ranges(volume.size(), 64, [&](std::size_t b, std::size_t e) {
+      c_.poll();
+      for(std::size_t i = b; i < e; ++i) fv[i] = f.value(volume[i]);
+    });
+    report.seconds_evaluate += Context::seconds_since(t_eval);
+
+    Measurement m;
+    double sum = 0;
+    for(const Candidate& x : surface) {
+      m.max_surface_error = (std::max)(m.max_surface_error, x.error);
+      sum += x.error;
+    }
+    std::vector<std::pair<Vec3, double>> volume_sign_errors;
+    for(std::size_t i = 0; i < volume.size(); ++i) {
+      const auto& a = answers[i];
+      const double d = CGAL::to_double(a.distance) / c_.diagonal;
+      if(d <= c_.tol || Oracle::is_ambiguous(a.oriented_winding_number) || c_.near_rim(volume[i])) continue;
+      if((fv[i] < 0) != a.inside) volume_sign_errors.emplace_back(volume[i], a.inside ? -d : d);
+    }
+    // The grid's nodes and the zero set's points cost three quarters of a measurement (spot at 6,500
+    // centres: 0.32 s of 0.42 s). While the samples fail on their own and the grid has found nothing
+    // in its last measurement, they are measured only every fourth iteration: no function passes
+    // without them.
+    const bool samples_pass = m.max_surface_error <= c_.tol && volume_sign_errors.empty();
+    if(same_f) {
+      m.grid_sign_errors = same_f->grid_sign_errors;
+      m.sign_errors.assign(same_f->sign_errors.begin(), same_f->sign_errors.begin() + std::ptrdiff_t(same_f->grid_sign_errors));
+      m.weak_nodes = same_f->weak_nodes;
+      m.barely_signed = same_f->barely_signed;
+      m.zero_set_errors = same_f->zero_set_errors;
+      m.max_zero_set_error = same_f->max_zero_set_error;
+    } else if(samples_pass || !grid_quiet_ || iterations_without_grid_ >= 3) {
+      measure_grid_and_zero_set(f, m);
+      grid_quiet_ = m.grid_sign_errors == 0 && m.zero_set_errors.empty() && m.barely_signed == 0;
+      iterations_without_grid_ = 0;
+    } else {
+      m.zero_set_measured = false;
+      ++iterations_without_grid_;
+    }
+    m.sign_errors.insert(m.sign_errors.end(), volume_sign_errors.begin(), volume_sign_errors.end());
+    m.max_error = (std::max)(m.max_surface_error, m.max_zero_set_error);
+    m.mean_error = surface.empty() ? 0.0 : sum / double(surface.size());
+    std::stable_sort(surface.begin(), surface.end(), [](const Candidate& a, const Candidate& b) { return a.error > b.error; });
+    m.surface.swap(surface);
+    return m;
+  }
+
+  /// Points of the zero set, `x` normalized and `q` the same in user coordinates, measured against
+  /// the input: the largest distance, and those beyond select_fraction * tol as zero-set errors
+  /// (sorted, worst first). Points whose closest input point is near a hole's rim do not count (the
+  /// zero set must close the hole). Returns the closest points.
+  std::vector<typename Oracle::Point_and_triangle> zero_set_points(const std::vector<Vec3>& x, const std::vector<Point_3>& q,
+                                                                   Measurement& m) const
+  {
+    const auto t_oracle = Clock::now();
+    const auto closest = c_.oracle.closest_points(q);
+    const auto inside = c_.oracle.are_inside(q);
+    c_.report.seconds_oracle += Context::seconds_since(t_oracle);
+    for(std::size_t i = 0; i < q.size(); ++i) {
+      const Vec3 p = c_.normalize(closest[i].first);
+      if(c_.near_rim(p)) continue;
+      const double d = std::sqrt(squared_distance(x[i], p));
+      m.max_zero_set_error = (std::max)(m.max_zero_set_error, d);
+      if(d > Context::select_fraction * c_.tol) m.zero_set_errors.push_back({x[i], inside[i] ? -d : d, d});
+    }
+    std::stable_sort(m.zero_set_errors.begin(), m.zero_set_errors.end(),
+                     [](const Validation_grid::Disagreement& a, const Validation_grid::Disagreement& b) { return a.error > b.error; });
+    return closest;
+  }
+
+private:
+  // What the validation grid's nodes and the zero set's own points say of f (into `m`).
+  void measure_grid_and_zero_set(const Current_function& f, Measurement& m)
+  {
+    const auto t_eval = Clock::now();
+    const auto& nodes = grid_->nodes();
+    std::vector<double> at_nodes(nodes.size());
+    parallel_for_ranges(nodes.size(), 64, [&](std::size_t b, std::size_t e) {
+      c_.poll();
+      for(std::size_t i = b; i < e; ++i) at_nodes[i] = f.value(nodes[i]);
+    });
+    for(const auto& e : grid_->sign_errors(at_nodes)) m.sign_errors.emplace_back(e.p, e.signed_distance);
+    m.grid_sign_errors = m.sign_errors.size();
+    m.weak_nodes = grid_->weak_nodes(at_nodes, c_.delta);
+    for(const auto& e : m.weak_nodes)  // f below a quarter of the distance (capped at the offset)
+      if(e.error > 0.25 * (std::min)(std::abs(e.signed_distance), c_.delta)) ++m.barely_signed;
+    measure_zero_set(f, at_nodes, m);
+    c_.report.seconds_evaluate += Context::seconds_since(t_eval);
+  }
+
+  // A zero-set point on the segment [a, b], whose ends f separates, to within tol/10.
+  Vec3 bisect(const Current_function& f, Vec3 a, Vec3 b) const
+  {
+    const bool a_negative = f.value(a) < 0;
+    const double precision = 0.1 * c_.tol;
+    while(squared_distance(a, b) > precision * precision) {
+      const Vec3 mid{{(a[0] + b[0]) / 2, (a[1] + b[1]) / 2, (a[2] + b[2]) / 2}};
+      ((f.value(mid) < 0) == a_negative ? a : b) = mid;
+    }
+    return {{(a[0] + b[0]) / 2, (a[1] + b[1]) / 2, (a[2] + b[2]) / 2}};
+  }
+
+  // Zero-set points far from the input: grid-edge crossings and crossings along rays from the
+  // meshers' seeds, each found by bisection, then measured against the input (zero_set_points()).
+  void measure_zero_set(const Current_function& f, const std::vector<double>& at_nodes, Measurement& m)
+  {
+    // Bisection along each crossed edge down to tol/10: a point of the zero set whatever the
+    // function does along the edge (linear interpolation or Newton steps can land off it).
+    const double h = grid_->spacing();
+    const std::vector<Validation_grid::Crossing> edges = grid_->crossings(at_nodes, 40000);
+    std::vector<Vec3> x(edges.size());
+    parallel_for_ranges(edges.size(), 64, [&](std::size_t b, std::size_t e) {
+      c_.poll();
+      for(std::size_t i = b; i < e; ++i) x[i] = bisect(f, edges[i].a, edges[i].b);
+    });
+    // Rays from the meshers' seeds, marched in steps of a quarter grid cell: every zero crossing on
+    // them. The meshers start from the first crossing of such rays, so a bubble or sheet smaller than
+    // a grid cell that a seed ray meets would be meshed: it must be seen here.
+    const std::vector<Vec3> seeds = c_.inner_points(f);
+    // 256 rays from one seed, fewer from each of many, 2048 in all: at 256 each, ogre's 44 parts cost
+    // about 3 million evaluations an iteration, more than all the rest of the measurement.
+    const std::size_t rays = (std::max)(std::size_t(8), (std::min)(std::size_t(256), 2048 / (std::max)(std::size_t(1), seeds.size())));
+    const double r = Context::sphere_radius;
+    std::vector<std::vector<Vec3>> on_ray(seeds.size() * rays);
+    parallel_for_ranges(on_ray.size(), 4, [&](std::size_t b, std::size_t e) {
+      c_.poll();
+      for(std::size_t k = b; k < e; ++k) {
+        const Vec3& s0 = seeds[k / rays];
+        const double phi = M_PI * (3 - std::sqrt(5.0)), z = 1 - 2 * (double(k % rays) + 0.5) / double(rays);
+        const double rho = std::sqrt(1 - z * z);
+        const Vec3 d{{rho * std::cos(phi * double(k % rays)), rho * std::sin(phi * double(k % rays)), z}};
+        const double step = h / 4;
+        Vec3 prev = s0;
+        bool prev_negative = f.value(s0) < 0;
+        for(double t = step; t < 2 * r; t += step) {
+          const Vec3 p = add_scaled(s0, t, d);
+          if(dot(p, p) > r * r) break;
+          const bool negative = f.value(p) < 0;
+          if(negative != prev_negative) on_ray[k].push_back(bisect(f, prev, p));
+          prev = p;
+          prev_negative = negative;
+        }
+      }
+    });
+    for(const auto& hits : on_ray) x.insert(x.end(), hits.begin(), hits.end());
+    zero_set_points(x, c_.user(x), m);
+  }
+
+  Context& c_;
+  std::unique_ptr<Validation_grid> grid_;
+  bool grid_quiet_ = false;  // the last measurement of the grid and the zero set found nothing
+  std::size_t iterations_without_grid_ = 0;
+};
+
+} // namespace internal
+} // namespace Variational_implicit_3
+} // namespace CGAL
+
+#endif // CGAL_VARIATIONAL_IMPLICIT_3_INTERNAL_FITTING_MEASURE_H

@@ -1,0 +1,194 @@
+// Copyright (c) 2026 The Variational_implicit_3 developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The mesh check of a function that passed its measurements: the zero set meshed as the user will
+// mesh it (the mesher comes from make_variational_implicit() as a callback), every vertex measured
+// against the input, and, where the input has a topology to keep, the mesh's Euler characteristic
+// and components against the input's, with probes that find where a wrong topology lies.
+
+#ifndef CGAL_VARIATIONAL_IMPLICIT_3_INTERNAL_ZERO_SET_CHECK_H
+#define CGAL_VARIATIONAL_IMPLICIT_3_INTERNAL_ZERO_SET_CHECK_H
+
+#include <CGAL/Variational_implicit_3/internal/Fitting/Fitting_context.h>
+#include <CGAL/Variational_implicit_3/internal/Fitting/Fitting_measure.h>
+#include <CGAL/Variational_implicit_3/internal/Fitting/Measurement.h>
+#include <CGAL/Variational_implicit_3/internal/Fitting/Thin_parts.h>
+#include <CGAL/Variational_implicit_3/internal/Soup_topology.h>
+#include <CGAL/Variational_implicit_3/internal/parallel.h>
+
+#include <array>
+#include <cmath>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Variational_implicit_3 {
+namespace internal {
+
+template <class Oracle>
+class Zero_set_check
+{
+  typedef Fitting_context<Oracle> Context;
+  typedef typename Oracle::Point_3 Point_3;
+  typedef typename Context::Clock Clock;
+
+public:
+  /// `keep_topology`: the input has a topology the checked meshes must keep (Fitting_topology::kept).
+  Zero_set_check(const Context& context, const Fitting_measure<Oracle>& measure, Zero_set_mesher mesher, bool keep_topology)
+    : c_(context), measure_(measure), mesher_(std::move(mesher)), keep_topology_(keep_topology), thin_parts_(context)
+  {}
+
+  /// Whether there is a mesh check at all.
+  bool enabled() const { return bool(mesher_) && c_.options.mesh_check(); }
+
+  /// Meshes `model` (into points() and triangles()) and measures every vertex against the input into
+  /// `m`: vertices beyond select_fraction * tol join the zero-set errors (they become constraints
+  /// with their exact signed distance). False if the mesher found nothing to mesh.
+  bool mesh_and_measure(const Cubic_rbf_model& model, Measurement& m)
+  {
+    Fitting_report& report = c_.report;
+    ++report.mesh_checks;
+    points_.clear();
+    triangles_.clear();
+    x_.clear();
+    closest_.clear();
+    const auto t_mesh = Clock::now();
+    try {
+      mesher_(model, points_, triangles_, c_.options.cancel_flag());
+    } catch(const Interrupted_error&) {
+      report.seconds_mesh_check += Context::seconds_since(t_mesh);
+      throw;
+    } catch(const Error&) {  // nothing the mesher could mesh
+      points_.clear();
+      triangles_.clear();
+    }
+    report.seconds_mesh_check += Context::seconds_since(t_mesh);
+    if(points_.empty()) return false;
+    std::vector<Point_3> q;
+    q.reserve(points_.size());
+    for(const auto& p : points_) {
+      q.push_back(Point_3(p[0], p[1], p[2]));
+      x_.push_back(c_.normalize(q.back()));
+    }
+    closest_ = measure_.zero_set_points(x_, q, m);
+    return true;
+  }
+
+  /// The last checked mesh: vertices (user coordinates) and triangles.
+  std::vector<std::array<double, 3>>& points() { return points_; }
+  std::vector<std::array<std::size_t, 3>>& triangles() { return triangles_; }
+
+  /// The topology of the input and of a checked mesh, and whether they agree where the input has a
+  /// topology to keep (see Fitting_topology).
+  Fitting_topology topology_of(const std::vector<std::array<double, 3>>& points,
+                               const std::vector<std::array<std::size_t, 3>>& triangles) const
+  {
+    Fitting_topology t;
+    t.input_euler = c_.report.input.euler_characteristic();
+    t.input_components = c_.report.input.components;
+    if(triangles.empty()) return t;
+    const Soup_topology mesh = analyze_soup(points.size(), [&](std::size_t i) { return points[i]; }, triangles);
+    t.result_meshed = true;
+    t.result_euler = long(mesh.vertices) - long(mesh.edges) + long(triangles.size());
+    t.result_components = mesh.number_of_components;
+    if(keep_topology_) t.kept = t.result_euler == t.input_euler && t.result_components == t.input_components;
+    return t;
+  }
+
+  /// The last checked mesh's topology against the input's (into `m`) and, where they differ, where:
+  /// a handle through a wall thinner than the tolerance, or a bridge across such a gap, has every
+  /// vertex within the tolerance of the input, so the distances pass it. The midpoints of the
+  /// input's thin parts are probed (Thin_parts): where f's sign is not the oracle's, the probe
+  /// becomes a topology error (a constraint with its exact signed distance), and the places
+  /// reported are where they lie (else the vertices whose normal lies across the input's).
+  void check_topology(const Current_function& f, Measurement& m)
+  {
+    const Fitting_topology t = topology_of(points_, triangles_);
+    m.topology_kept = t.kept;
+    if(t.kept != false) return;
+    std::vector<Fitting_error_location> found;
+    const std::vector<Fitting_error_location> across = probe_across(f, m, found);
+    thin_parts_.probe(f, m, found);
+    for(const auto& l : c_.spread_worst(found.empty() ? across : std::move(found))) m.topology_places.push_back(l.point);
+  }
+
+private:
+  // A handle's or a bridge's normals lie across the input's, and a bubble along a sheet has them
+  // reversed. The vertices whose normal (f's gradient) is more than 60 degrees from the input's
+  // normal at their closest point (returned) are probed an eighth, a quarter and half a tolerance
+  // from the zero set on both sides, and a probe becomes a topology error where f's sign is not the
+  // oracle's inside a thin part of the input: the sign changes again within a tolerance beyond it,
+  // away from its closest point. Without that condition the probes also catch the zero set lying
+  // within the tolerance but off the input, and their dense constraints gave cheburashka handles.
+  std::vector<Fitting_error_location> probe_across(const Current_function& f, Measurement& m, std::vector<Fitting_error_location>& found)
+  {
+    const double tol = c_.tol;
+    static constexpr std::array<double, 6> steps{{0.125, 0.25, 0.5, -0.125, -0.25, -0.5}};  // tolerances
+    std::vector<Vec3> direction(x_.size());  // f's gradient, unit
+    std::vector<double> cosine(x_.size());  // its cosine with the input's normal
+    parallel_for_ranges(x_.size(), 256, [&](std::size_t b, std::size_t e) {
+      for(std::size_t i = b; i < e; ++i) {
+        const Value_and_gradient g = f(x_[i]);
+        const double gn = std::sqrt(g.gx * g.gx + g.gy * g.gy + g.gz * g.gz);
+        direction[i] = gn > 0 ? Vec3{{g.gx / gn, g.gy / gn, g.gz / gn}} : Vec3{{0, 0, 0}};
+        cosine[i] = gn > 0 ? dot(direction[i], c_.sampler->normal(closest_[i].second)) : 1.0;
+      }
+    });
+    std::vector<Fitting_error_location> across;
+    std::vector<Vec3> probes;
+    for(std::size_t i = 0; i < x_.size(); ++i) {
+      if(!(cosine[i] < 0.5)) continue;
+      across.push_back(Fitting_error_location{points_[i], 1 - cosine[i]});
+      for(double s : steps) probes.push_back(add_scaled(x_[i], s * tol, direction[i]));
+    }
+    // Wrongly signed probes, then the point a tolerance beyond each, away from its closest point.
+    const std::vector<Point_3> q = c_.user(probes);
+    const auto t_oracle = Clock::now();
+    const auto answers = c_.oracle.queries(q);
+    const auto nearest = c_.oracle.closest_points(q);
+    c_.report.seconds_oracle += Context::seconds_since(t_oracle);
+    std::vector<double> fv(probes.size());
+    parallel_for_ranges(probes.size(), 256, [&](std::size_t b, std::size_t e) {
+      for(std::size_t j = b; j < e; ++j) fv[j] = f.value(probes[j]);
+    });
+    std::vector<std::size_t> wrong;
+    std::vector<Point_3> beyond;
+    for(std::size_t j = 0; j < probes.size(); ++j) {
+      const auto& a = answers[j];
+      if(Oracle::is_ambiguous(a.oriented_winding_number) || c_.near_rim(probes[j]) || (fv[j] < 0) == a.inside) continue;
+      const Vec3 away = sub(probes[j], c_.normalize(nearest[j].first));
+      const double len = norm(away);
+      if(!(len > 0)) continue;
+      wrong.push_back(j);
+      beyond.push_back(c_.user(add_scaled(probes[j], tol / len, away)));
+    }
+    const auto beyond_inside = c_.oracle.are_inside(beyond);
+    std::vector<char> vertex_found(across.size(), 0);
+    for(std::size_t k = 0; k < wrong.size(); ++k) {
+      const std::size_t j = wrong[k];
+      if((beyond_inside[k] != 0) == answers[j].inside) continue;  // no other sheet within a tolerance
+      const double d = CGAL::to_double(answers[j].distance) / c_.diagonal;
+      m.topology_errors.emplace_back(probes[j], answers[j].inside ? -d : d);
+      vertex_found[j / steps.size()] = 1;
+    }
+    for(std::size_t k = 0; k < across.size(); ++k)
+      if(vertex_found[k]) found.push_back(across[k]);
+    return across;
+  }
+
+  const Context& c_;
+  const Fitting_measure<Oracle>& measure_;
+  Zero_set_mesher mesher_;
+  bool keep_topology_;
+  Thin_parts<Oracle> thin_parts_;
+  std::vector<std::array<double, 3>> points_;  // the last check's mesh
+  std::vector<std::array<std::size_t, 3>> triangles_;
+  std::vector<Vec3> x_;  // its vertices, normalized, and their closest points of the input
+  std::vector<typename Oracle::Point_and_triangle> closest_;
+};
+
+} // namespace internal
+} // namespace Variational_implicit_3
+} // namespace CGAL
+
+#endif // CGAL_VARIATIONAL_IMPLICIT_3_INTERNAL_ZERO_SET_CHECK_H
