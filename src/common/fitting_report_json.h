@@ -8,9 +8,10 @@
 
 #include <CGAL/Variational_implicit_3/Fitting_options.h>
 
+#include <array>
 #include <cstddef>
-#include <ostream>
-#include <string>
+#include <optional>
+#include <vector>
 
 namespace varimp {
 
@@ -32,81 +33,97 @@ struct Written_mesh
   bool checked = false;
 };
 
-/// One iteration's figures as a JSON object (the entries of the report's "iterations").
-inline void write_iteration_json(std::ostream& os, const CGAL::Variational_implicit_3::Fitting_iteration& it)
+/// An optional value, null where it is empty.
+template <class T>
+Json optional_json(const std::optional<T>& v)
 {
-  os << "{\"iteration\": " << it.iteration << ", \"centers\": " << it.centers << ", \"max_error\": " << json_number(it.max_error)
-     << ", \"max_surface_error\": " << json_number(it.max_surface_error)
-     << ", \"max_zero_set_error\": " << json_number(it.max_zero_set_error) << ", \"mean_error\": " << json_number(it.mean_error)
-     << ", \"sign_errors\": " << it.sign_errors << ", \"solver_iterations\": " << it.solver_iterations
-     << ", \"interpolation_residual\": " << json_number(it.interpolation_residual)
-     << ", \"mesh_checked\": " << (it.mesh_checked ? "true" : "false")
-     << ", \"topology_kept\": " << (it.topology_kept ? (*it.topology_kept ? "true" : "false") : "null")
-     << ", \"seconds\": " << json_number(it.seconds) << "}";
+  return v ? Json(*v) : Json(nullptr);
 }
 
-/// Points as a JSON array of {"x", "y", "z"} objects.
-inline void write_points_json(std::ostream& os, const std::vector<std::array<double, 3>>& points)
+/// One iteration's figures (the entries of the report's "iterations").
+inline Json iteration_json(const CGAL::Variational_implicit_3::Fitting_iteration& it)
 {
-  os << "[";
-  for(std::size_t i = 0; i < points.size(); ++i)
-    os << (i ? ", " : "") << "{\"x\": " << json_number(points[i][0]) << ", \"y\": " << json_number(points[i][1])
-       << ", \"z\": " << json_number(points[i][2]) << "}";
-  os << "]";
+  return Json{{"iteration", it.iteration},
+              {"centers", it.centers},
+              {"max_error", it.max_error},
+              {"max_surface_error", it.max_surface_error},
+              {"max_zero_set_error", it.max_zero_set_error},
+              {"mean_error", it.mean_error},
+              {"sign_errors", it.sign_errors},
+              {"solver_iterations", it.solver_iterations},
+              {"interpolation_residual", it.interpolation_residual},
+              {"mesh_checked", it.mesh_checked},
+              {"topology_kept", optional_json(it.topology_kept)},
+              {"seconds", it.seconds}};
 }
+
+/// A point as {"x", "y", "z"}.
+inline Json point_json(const std::array<double, 3>& p) { return Json{{"x", p[0]}, {"y", p[1]}, {"z", p[2]}}; }
 
 /// The whole report: the input's facts, the oracle's orientation of each part, warnings, every
 /// iteration, the outcome, the written mesh if any (`mesh` may be null), the worst places and the
 /// seconds by phase (`total_seconds`: the caller's wall time, reading and writing included).
-inline void write_report_json(std::ostream& os, const CGAL::Variational_implicit_3::Fitting_report& r, const char* outcome,
-                              const Written_mesh* mesh, double total_seconds)
+inline Json report_json(const CGAL::Variational_implicit_3::Fitting_report& r, const char* outcome, const Written_mesh* mesh,
+                        double total_seconds)
 {
   namespace VI = CGAL::Variational_implicit_3;
   const auto& in = r.input;
-  os << "{\n  \"input\": {\"vertices\": " << in.vertices << ", \"faces\": " << in.faces
-     << ", \"closed\": " << (in.closed ? "true" : "false") << ", \"components\": " << in.components
-     << ", \"boundary_loops\": " << in.boundary_loops << ", \"non_manifold_edges\": " << in.non_manifold_edges
-     << ", \"orientation\": " << json_string(VI::to_string(in.orientation)) << ", \"cavities\": " << in.cavities
-     << ", \"diagonal\": " << json_number(r.diagonal) << "},\n  \"orientation_handling\": "
-     << json_string(VI::to_string(r.orientation)) << ",\n  \"parts\": [";
+  Json j;
+  j["input"] = Json{{"vertices", in.vertices},
+                    {"faces", in.faces},
+                    {"closed", in.closed},
+                    {"components", in.components},
+                    {"boundary_loops", in.boundary_loops},
+                    {"non_manifold_edges", in.non_manifold_edges},
+                    {"orientation", VI::to_string(in.orientation)},
+                    {"cavities", in.cavities},
+                    {"diagonal", r.diagonal}};
+  j["orientation_handling"] = VI::to_string(r.orientation);
+  j["parts"] = Json::array();
   for(std::size_t i = 0; i < r.parts.size(); ++i) {
     const auto& p = r.parts[i];
-    os << (i ? ",\n    " : "\n    ") << "{\"part\": " << i << ", \"component\": " << p.component << ", \"faces\": " << p.faces
-       << ", \"closed\": " << (p.closed ? "true" : "false") << ", \"depth\": " << p.depth << ", \"crossings\": " << p.crossings
-       << ", \"turned\": " << (p.turned ? "true" : "false") << ", \"reason\": " << json_string(p.reason) << "}";
+    j["parts"].push_back(Json{{"part", i}, {"component", p.component}, {"faces", p.faces}, {"closed", p.closed},
+                              {"depth", p.depth}, {"crossings", p.crossings}, {"turned", p.turned}, {"reason", p.reason}});
   }
-  os << "\n  ],\n  \"warnings\": [";
-  for(std::size_t i = 0; i < r.warnings.size(); ++i) os << (i ? ", " : "") << json_string(r.warnings[i]);
-  os << "],\n  \"iterations\": [";
-  for(std::size_t i = 0; i < r.iterations.size(); ++i) {
-    os << (i ? ",\n    " : "\n    ");
-    write_iteration_json(os, r.iterations[i]);
-  }
-  os << "\n  ],\n  \"centers\": " << r.centers << ",\n  \"max_error\": " << json_number(r.max_error)
-     << ",\n  \"mean_error\": " << json_number(r.mean_error) << ",\n  \"sign_errors\": " << r.sign_errors
-     << ",\n  \"converged\": " << (r.converged ? "true" : "false") << ",\n  \"stop_reason\": " << json_string(r.stop_reason)
-     << ",\n  \"outcome\": " << json_string(outcome) << ",\n  \"encloses_volume\": " << (r.encloses_volume ? "true" : "false")
-     << ",\n  \"mesh_checks\": " << r.mesh_checks;
+  j["warnings"] = r.warnings;
+  j["iterations"] = Json::array();
+  for(const auto& it : r.iterations) j["iterations"].push_back(iteration_json(it));
+  j["centers"] = r.centers;
+  j["max_error"] = r.max_error;
+  j["mean_error"] = r.mean_error;
+  j["sign_errors"] = r.sign_errors;
+  j["converged"] = r.converged;
+  j["stop_reason"] = r.stop_reason;
+  j["outcome"] = outcome;
+  j["encloses_volume"] = r.encloses_volume;
+  j["mesh_checks"] = r.mesh_checks;
   const auto& t = r.topology;
-  os << ",\n  \"topology\": {\"input_euler\": " << t.input_euler << ", \"input_components\": " << t.input_components
-     << ", \"result_euler\": " << (t.result_meshed ? std::to_string(t.result_euler) : "null")
-     << ", \"result_components\": " << (t.result_meshed ? std::to_string(t.result_components) : "null")
-     << ", \"kept\": " << (t.kept ? (*t.kept ? "true" : "false") : "null") << ", \"places\": ";
-  write_points_json(os, t.places);
-  os << "}";
+  Json places = Json::array();
+  for(const auto& p : t.places) places.push_back(point_json(p));
+  j["topology"] = Json{{"input_euler", t.input_euler},
+                       {"input_components", t.input_components},
+                       {"result_euler", t.result_meshed ? Json(t.result_euler) : Json(nullptr)},
+                       {"result_components", t.result_meshed ? Json(t.result_components) : Json(nullptr)},
+                       {"kept", optional_json(t.kept)},
+                       {"places", places}};
   if(mesh)
-    os << ",\n  \"mesh\": {\"vertices\": " << mesh->vertices << ", \"faces\": " << mesh->faces
-       << ", \"max_distance\": " << json_number(mesh->max_distance)
-       << ", \"checked_mesh\": " << (mesh->checked ? "true" : "false") << "}";
-  os << ",\n  \"dropped_offsets\": " << r.dropped_offsets << ",\n  \"inner_triangles\": " << r.inner_triangles
-     << ",\n  \"worst\": [";
-  for(std::size_t i = 0; i < r.worst.size(); ++i)
-    os << (i ? ", " : "") << "{\"x\": " << json_number(r.worst[i].point[0]) << ", \"y\": " << json_number(r.worst[i].point[1])
-       << ", \"z\": " << json_number(r.worst[i].point[2]) << ", \"error\": " << json_number(r.worst[i].error) << "}";
-  os << "]"
-     << ",\n  \"seconds\": {\"oracle\": " << json_number(r.seconds_oracle) << ", \"solve\": " << json_number(r.seconds_solve)
-     << ", \"evaluate\": " << json_number(r.seconds_evaluate) << ", \"mesh_check\": " << json_number(r.seconds_mesh_check)
-     << ", \"mesh\": " << json_number(mesh ? mesh->seconds : 0.0) << ", \"total\": " << json_number(total_seconds) << "}\n}\n";
+    j["mesh"] = Json{{"vertices", mesh->vertices}, {"faces", mesh->faces}, {"max_distance", mesh->max_distance},
+                     {"checked_mesh", mesh->checked}};
+  j["dropped_offsets"] = r.dropped_offsets;
+  j["inner_triangles"] = r.inner_triangles;
+  j["worst"] = Json::array();
+  for(const auto& w : r.worst) {
+    Json e = point_json(w.point);
+    e["error"] = w.error;
+    j["worst"].push_back(e);
+  }
+  j["seconds"] = Json{{"oracle", r.seconds_oracle},
+                      {"solve", r.seconds_solve},
+                      {"evaluate", r.seconds_evaluate},
+                      {"mesh_check", r.seconds_mesh_check},
+                      {"mesh", mesh ? mesh->seconds : 0.0},
+                      {"total", total_seconds}};
+  return j;
 }
 
 } // namespace varimp

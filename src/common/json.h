@@ -1,35 +1,20 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// A minimal JSON writer for the reports of the tool and the Python module (objects, arrays, numbers, strings, booleans).
+// JSON for what the tool and the Python module write (reports, comparisons): nlohmann-json's
+// ordered objects, so that keys come out in the order they were added, printed with two-space
+// indents. Non-finite numbers print as null, and text that is not UTF-8 is replaced rather than
+// thrown at, so printing a report never fails.
 #ifndef VARIMP_JSON_H
 #define VARIMP_JSON_H
 
-#include <cmath>
-#include <ostream>
-#include <sstream>
+#include <nlohmann/json.hpp>
+
 #include <string>
 
 namespace varimp {
 
-inline std::string json_string(const std::string& s)
-{
-  std::string out = "\"";
-  for(char c : s) {
-    if(c == '"' || c == '\\') { out += '\\'; out += c; }
-    else if(c == '\n') out += "\\n";
-    else if(static_cast<unsigned char>(c) < 0x20) out += ' ';
-    else out += c;
-  }
-  return out + "\"";
-}
+typedef nlohmann::ordered_json Json;
 
-inline std::string json_number(double v)
-{
-  if(!std::isfinite(v)) return "null";
-  std::ostringstream s;
-  s.precision(17);
-  s << v;
-  return s.str();
-}
+inline std::string json_text(const Json& j, int indent = 2) { return j.dump(indent, ' ', false, Json::error_handler_t::replace); }
 
 } // namespace varimp
 

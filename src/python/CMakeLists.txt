@@ -16,6 +16,8 @@ endif()
 pybind11_add_module(variational_implicit NO_EXTRAS module.cpp function.cpp fit.cpp mesh.cpp)
 target_link_libraries(variational_implicit PRIVATE CGAL::Variational_implicit_3)
 target_include_directories(variational_implicit PRIVATE ${PROJECT_SOURCE_DIR}/src/common)
+find_package(nlohmann_json 3.10 REQUIRED)  # the report's JSON, written by the tool's writer
+target_link_libraries(variational_implicit PRIVATE nlohmann_json::nlohmann_json)
 target_compile_definitions(variational_implicit PRIVATE VARIMP_VERSION="${PROJECT_VERSION}")
 set_target_properties(variational_implicit PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python)
 

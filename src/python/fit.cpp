@@ -14,7 +14,6 @@
 #include <exception>
 #include <memory>
 #include <optional>
-#include <sstream>
 #include <string>
 
 namespace varimp_python {
@@ -95,9 +94,7 @@ py::tuple fit(const py::object& mesh, const py::object& faces, double tolerance,
     o.callback([&](const VI::Fitting_iteration& it) {
       py::gil_scoped_acquire gil;
       try {
-        std::ostringstream s;
-        varimp::write_iteration_json(s, it);
-        const py::object answer = callback(json_value(s.str()));
+        const py::object answer = callback(json_value(varimp::json_text(varimp::iteration_json(it), -1)));
         if(answer.is_none()) return true;  // None, or anything true, goes on
         const int go = PyObject_IsTrue(answer.ptr());
         if(go < 0) throw py::error_already_set();
@@ -119,9 +116,8 @@ py::tuple fit(const py::object& mesh, const py::object& faces, double tolerance,
   });
   if(callback_error) std::rethrow_exception(callback_error);
   const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::ostringstream s;
-  varimp::write_report_json(s, r.report, varimp::outcome_of(r.report, false), nullptr, total);
-  return py::make_tuple(Function(std::move(*r.f)), json_value(s.str()));
+  const varimp::Json report = varimp::report_json(r.report, varimp::outcome_of(r.report, false), nullptr, total);
+  return py::make_tuple(Function(std::move(*r.f)), json_value(varimp::json_text(report, -1)));
 }
 
 py::tuple sign(const py::object& mesh, const py::object& faces, const py::array_t<double, py::array::c_style | py::array::forcecast>& points,

@@ -20,7 +20,7 @@
 #include <CGAL/Variational_implicit_3/Mesh_oracle_3.h>
 #include <CGAL/Variational_implicit_3/read_triangle_soup.h>
 #include <CGAL/Variational_implicit_3/internal/Point_hash_grid.h>
-#include <CGAL/Variational_implicit_3/internal/Surface_sampler.h>
+#include <CGAL/Variational_implicit_3/internal/Fitting/Surface_sampler.h>
 #include <CGAL/Variational_implicit_3/internal/parallel.h>
 #include <CGAL/Variational_implicit_3/internal/thread_limit.h>
 
@@ -124,10 +124,10 @@ Distances distances(const std::vector<K::Point_3>& samples, const Oracle& to, co
 
 // Whether OTHER has REF's Euler characteristic and components, as JSON: null where REF is open or
 // non-manifold (its topology is then not a surface's to keep).
-const char* topology_kept(const VI::Mesh_facts& ref, const VI::Mesh_facts& other)
+varimp::Json topology_kept(const VI::Mesh_facts& ref, const VI::Mesh_facts& other)
 {
-  if(!ref.closed_manifold()) return "null";
-  return ref.euler_characteristic() == other.euler_characteristic() && ref.components == other.components ? "true" : "false";
+  if(!ref.closed_manifold()) return nullptr;
+  return ref.euler_characteristic() == other.euler_characteristic() && ref.components == other.components;
 }
 
 int run(const std::vector<std::string>& args)
@@ -154,26 +154,29 @@ int run(const std::vector<std::string>& args)
   const Distances r2o = distances(ref_samples, other_oracle, rim.get(), false);
   const Distances o2r = distances(other_samples, ref_oracle, rim.get(), true);
 
-  using varimp::json_number;
-  std::cout << "{\n  \"diag\": " << json_number(diag)
-            << ",\n  \"hausdorff_ref_to_other\": " << json_number(r2o.max / diag)
-            << ",\n  \"hausdorff_other_to_ref\": " << json_number(o2r.max / diag)
-            << ",\n  \"mean_ref_to_other\": " << json_number(r2o.mean / diag)
-            << ",\n  \"mean_other_to_ref\": " << json_number(o2r.mean / diag)
-            << ",\n  \"euler_ref\": " << ref.facts.euler_characteristic()
-            << ",\n  \"euler_other\": " << other.facts.euler_characteristic()
-            << ",\n  \"components_ref\": " << ref.facts.components
-            << ",\n  \"components_other\": " << other.facts.components
-            << ",\n  \"topology_kept\": " << topology_kept(ref.facts, other.facts)
-            << ",\n  \"closed_ref\": " << (ref.facts.closed ? "true" : "false")
-            << ",\n  \"closed_other\": " << (other.facts.closed ? "true" : "false")
-            << ",\n  \"faces_ref\": " << ref.facts.faces << ",\n  \"faces_other\": " << other.facts.faces
-            << ",\n  \"samples_ref\": " << ref_samples.size() << ",\n  \"samples_other\": " << other_samples.size();
-  if(rim)
-    std::cout << ",\n  \"away_from_holes\": " << json_number(away) << ",\n  \"boundary_edges_ref\": " << rim->edges()
-              << ",\n  \"hausdorff_ref_to_other_away_from_holes\": " << json_number(r2o.max_away / diag)
-              << ",\n  \"hausdorff_other_to_ref_away_from_holes\": " << json_number(o2r.max_away / diag);
-  std::cout << "\n}\n";
+  varimp::Json j{{"diag", diag},
+                 {"hausdorff_ref_to_other", r2o.max / diag},
+                 {"hausdorff_other_to_ref", o2r.max / diag},
+                 {"mean_ref_to_other", r2o.mean / diag},
+                 {"mean_other_to_ref", o2r.mean / diag},
+                 {"euler_ref", ref.facts.euler_characteristic()},
+                 {"euler_other", other.facts.euler_characteristic()},
+                 {"components_ref", ref.facts.components},
+                 {"components_other", other.facts.components},
+                 {"topology_kept", topology_kept(ref.facts, other.facts)},
+                 {"closed_ref", ref.facts.closed},
+                 {"closed_other", other.facts.closed},
+                 {"faces_ref", ref.facts.faces},
+                 {"faces_other", other.facts.faces},
+                 {"samples_ref", ref_samples.size()},
+                 {"samples_other", other_samples.size()}};
+  if(rim) {
+    j["away_from_holes"] = away;
+    j["boundary_edges_ref"] = rim->edges();
+    j["hausdorff_ref_to_other_away_from_holes"] = r2o.max_away / diag;
+    j["hausdorff_other_to_ref_away_from_holes"] = o2r.max_away / diag;
+  }
+  std::cout << varimp::json_text(j) << "\n";
   return 0;
 }
 

@@ -114,7 +114,7 @@ void write_report(const std::string& path, const VI::Fitting_report& r, const ch
 {
   varimp::write_atomically(path, [&](const std::string& tmp) {
     std::ofstream os(tmp);
-    varimp::write_report_json(os, r, outcome, mesh, total_seconds);
+    os << varimp::json_text(varimp::report_json(r, outcome, mesh, total_seconds)) << "\n";
     if(!os) throw VI::IO_error("cannot write report '" + path + "'");
   });
 }

@@ -5,6 +5,7 @@
 
 #include <CGAL/Variational_implicit_3/exceptions.h>
 
+#include <algorithm>
 #include <exception>
 #include <iostream>
 #include <new>
@@ -41,6 +42,11 @@ int main(int argc, char** argv)
   if(it == varimp::commands().end()) {
     std::cerr << "varimp: unknown command '" << args[0] << "' (see varimp --help)\n";
     return 2;
+  }
+  // Every command answers --help (or -h) with its own usage, on stdout, and nothing else.
+  if(std::find(args.begin() + 1, args.end(), "--help") != args.end() || std::find(args.begin() + 1, args.end(), "-h") != args.end()) {
+    std::cout << "usage:\n" << it->second.synopsis << "\n";
+    return 0;
   }
   try {
     return it->second.run(std::vector<std::string>(args.begin() + 1, args.end()));

@@ -35,6 +35,8 @@ endif()
 if(TARGET varimp AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test_varimp_cli.cpp)
   varimp_test_suite(test_varimp_cli cli test_varimp_cli.cpp)
   add_dependencies(test_varimp_cli varimp)
+  find_package(nlohmann_json 3.10 REQUIRED)  # to read the reports back
+  target_link_libraries(test_varimp_cli PRIVATE nlohmann_json::nlohmann_json)
 endif()
 
 # The installed package works for a user's own CMake project: install into a scratch prefix, then
@@ -73,6 +75,8 @@ endif()
 if(TARGET varimp AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test_workflows_cli.cpp)
   varimp_test_suite(test_workflows_cli cli test_workflows_cli.cpp)
   add_dependencies(test_workflows_cli varimp)
+  find_package(nlohmann_json 3.10 REQUIRED)  # to read the reports back
+  target_link_libraries(test_workflows_cli PRIVATE nlohmann_json::nlohmann_json)
   find_package(PNG QUIET)
   if(TARGET PNG::PNG)  # to read back what varimp render and fit --montage draw
     target_link_libraries(test_workflows_cli PRIVATE PNG::PNG)

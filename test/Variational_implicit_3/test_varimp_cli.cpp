@@ -4,6 +4,7 @@
 #include "tool_test.h"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <cmath>
 #include <cstdio>
@@ -67,6 +68,18 @@ TEST_F(Cli, UsageErrorsExitTwo)
   EXPECT_EQ(run("fit x.off -o m.vif --no-such-flag").status, 2);
 }
 
+TEST_F(Cli, EveryCommandAnswersHelpWithItsOwnUsage)
+{
+  for(const char* command : {"fit", "mesh", "eval", "interpolate", "compare", "csg", "sign", "render"}) {
+    for(const char* flag : {" --help", " -h", " x.off --help"}) {
+      const Result r = run(std::string(command) + flag);
+      EXPECT_EQ(r.status, 0) << command << flag << "\n" << r.err;
+      EXPECT_EQ(r.out.rfind("usage:\n  varimp " + std::string(command) + " ", 0), 0u) << command << flag << "\n" << r.out;
+      EXPECT_TRUE(r.err.empty()) << command << flag << "\n" << r.err;
+    }
+  }
+}
+
 TEST_F(Cli, BadPointFilesNameTheLineAndLeaveNoOutput)
 {
   const std::string model = dir + "/m.vif";
@@ -89,25 +102,27 @@ TEST_F(Cli, FitWritesModelReportAndClosedMesh)
                        " --require-convergence --threads 2");
   ASSERT_EQ(r.status, 0) << r.err;
   const std::string json = slurp(report);
-  for(const char* key : {"\"input\"", "\"vertices\"", "\"faces\"", "\"closed\"", "\"components\"", "\"diagonal\"",
-                         "\"iterations\"", "\"centers\"", "\"max_error\"", "\"mean_error\"", "\"sign_errors\"",
-                         "\"converged\": true", "\"stop_reason\": \"converged\"", "\"seconds\"", "\"oracle\"",
-                         "\"solve\"", "\"evaluate\"", "\"mesh\"", "\"total\"",
-                         // the torus's topology, kept by the checked mesh of the last iteration
-                         "\"topology\": {\"input_euler\": 0, \"input_components\": 1, \"result_euler\": 0, \"result_components\": 1, "
-                         "\"kept\": true, \"places\": []}",
-                         "\"mesh_checked\": true, \"topology_kept\": true"})
-    EXPECT_NE(json.find(key), std::string::npos) << key << "\n" << json;
+  const nlohmann::json j = nlohmann::json::parse(json);  // throws (and fails the test) unless valid JSON
+  for(const char* key : {"vertices", "faces", "closed", "components", "diagonal"}) EXPECT_TRUE(j["input"].contains(key)) << key;
+  for(const char* key : {"iterations", "centers", "max_error", "mean_error", "sign_errors"}) EXPECT_TRUE(j.contains(key)) << key;
+  EXPECT_EQ(j["converged"], true);
+  EXPECT_EQ(j["stop_reason"], "converged");
+  for(const char* key : {"oracle", "solve", "evaluate", "mesh", "total"}) EXPECT_TRUE(j["seconds"][key].is_number()) << key;
+  // The torus's topology, kept by the checked mesh of the last iteration.
+  EXPECT_EQ(j["topology"], nlohmann::json::parse(R"({"input_euler": 0, "input_components": 1, "result_euler": 0,
+                                                      "result_components": 1, "kept": true, "places": []})"));
+  EXPECT_EQ(j["iterations"].back()["mesh_checked"], true);
+  EXPECT_EQ(j["iterations"].back()["topology_kept"], true);
+  // The keys come in the order the report writes them, the input's facts first.
+  EXPECT_EQ(json.find("\"input\""), json.find('"'));
   const std::string off_text = slurp(surface);
   EXPECT_EQ(off_text.rfind("OFF", 0), 0u);
   // The written mesh's vertices were measured against the input: the checked mesh of a converged
   // fit lies within the tolerance (and not at 0: it is a mesh of f, not of the input).
-  const std::size_t at = json.find("\"max_distance\": ");
-  ASSERT_NE(at, std::string::npos) << json;
-  const double distance = std::stod(json.substr(at + 16));
+  const double distance = j["mesh"]["max_distance"];
   EXPECT_GT(distance, 0);
   EXPECT_LE(distance, 3e-3);
-  EXPECT_NE(json.find("\"checked_mesh\": true"), std::string::npos) << json;
+  EXPECT_EQ(j["mesh"]["checked_mesh"], true);
   EXPECT_NE(r.err.find("every vertex within"), std::string::npos) << r.err;
   // The model evaluates: inside the tube negative, in the hole positive.
   const Result e = run("eval " + model + " " + file("q.xyz", "1 0 0\n0 0 0\n"));
@@ -313,6 +328,6 @@ TEST_F(Cli, SignalsStopTheFitAndKeepTheBestFunction)
   EXPECT_FALSE(exists(model));
   const std::string json = slurp(report);
   EXPECT_NE(json.find("\"outcome\": \"interrupted\""), std::string::npos) << json;
-  EXPECT_NE(json.find("\"iterations\": [\n  ]"), std::string::npos) << json;
+  EXPECT_EQ(nlohmann::json::parse(json)["iterations"], nlohmann::json::array()) << json;
   EXPECT_NE(slurp(dir + "/stderr").find("before the first iteration"), std::string::npos) << slurp(dir + "/stderr");
 }

@@ -5,6 +5,7 @@
 #include "tool_test.h"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #ifdef VARIMP_TEST_HAVE_PNG
 #  include <png.h>
@@ -387,9 +388,7 @@ TEST_F(Workflow, FitMontageShowsTheIterations)
   const Picture p = read_png(png);
   ASSERT_TRUE(p.ok);
   const std::string json = slurp(report);
-  std::size_t iterations = 0;
-  for(std::size_t at = json.find("{\"iteration\":"); at != std::string::npos; at = json.find("{\"iteration\":", at + 1)) ++iterations;
-  const std::size_t tiles = std::min<std::size_t>(iterations, 6);
+  const std::size_t tiles = std::min<std::size_t>(nlohmann::json::parse(json)["iterations"].size(), 6);
   ASSERT_GE(tiles, 1u) << json;
   EXPECT_EQ(p.width, 256 * int(tiles > 4 ? 3 : tiles));  // up to 4 in a row, 5 or 6 in two rows of 3
   EXPECT_EQ(p.height, 256 * (tiles > 4 ? 2 : 1));
