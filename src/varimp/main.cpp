@@ -17,7 +17,8 @@ void print_help(std::ostream& os)
   os << "varimp: polygonal meshes to smooth variational implicit surfaces (Yngve & Turk 2002, on CGAL)\n\n"
         "Usage:\n";
   for(const auto& [name, command] : varimp::commands()) os << command.synopsis << "\n";
-  os << "\nRelative distances (tolerance, offset, facet sizes) are fractions of the input's bounding-box "
+  os << "\nvarimp COMMAND --help prints that command's usage alone.\n"
+        "Relative distances (tolerance, offset, facet sizes) are fractions of the input's bounding-box "
         "diagonal.\nMesh files: OFF, OBJ, PLY, STL. Every output is checked before the work starts.\n\n"
         "Exit codes:\n"
         "  0    done (a fit that stopped short of its tolerance but made a usable surface included)\n"
