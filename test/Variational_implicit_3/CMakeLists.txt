@@ -28,7 +28,7 @@ endif()
 
 # area: the fitting loop
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test_fitting.cpp)
-  varimp_test_suite(test_fitting fitting test_fitting.cpp)
+  varimp_test_suite(test_fitting fitting test_fitting.cpp test_stopping_rules.cpp)
 endif()
 
 # area: the varimp tool, driven as a user would (needs the tool)
