@@ -37,7 +37,6 @@
 #include <vector>
 
 namespace VI = CGAL::Variational_implicit_3;
-using VI::internal::Cubic_centers_view;
 
 namespace {
 
@@ -54,8 +53,7 @@ void floor_of(const std::string& path, std::size_t gradients, std::size_t values
   const std::size_t n = m.size();
   if(n == 0) throw std::runtime_error(path + " has no centres");
   // The model in normalized units, as the fitting loop evaluates it.
-  const VI::internal::Current_function f{Cubic_centers_view{m.cx.data(), m.cy.data(), m.cz.data(), m.weights.data(), n},
-                                         m.polynomial};
+  const VI::internal::Current_function f = VI::internal::Current_function::of(m);
 
   std::vector<std::array<double, 3>> centres(n);
   for(std::size_t i = 0; i < n; ++i) centres[i] = {{m.cx[i], m.cy[i], m.cz[i]}};

@@ -45,7 +45,7 @@ int main(int argc, char** argv)
     return 2;
   }
   // Every command answers --help (or -h) with its own usage, on stdout, and nothing else.
-  if(std::find(args.begin() + 1, args.end(), "--help") != args.end() || std::find(args.begin() + 1, args.end(), "-h") != args.end()) {
+  if(std::any_of(args.begin() + 1, args.end(), [](const std::string& a) { return a == "--help" || a == "-h"; })) {
     std::cout << "usage:\n" << it->second.synopsis << "\n";
     return 0;
   }

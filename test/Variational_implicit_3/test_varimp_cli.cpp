@@ -208,13 +208,11 @@ TEST_F(Cli, BadMeshesGetOneLineAndNoOutput)
 
 namespace {
 
-// A top-level number of a report (its keys start a line, indented by two), NaN if absent or null.
+// A top-level number of a report, NaN if absent or null.
 double json_value(const std::string& json, const std::string& key)
 {
-  const std::string prefix = "\n  \"" + key + "\": ";
-  const std::size_t at = json.find(prefix);
-  if(at == std::string::npos || json.compare(at + prefix.size(), 4, "null") == 0) return std::nan("");
-  return std::stod(json.substr(at + prefix.size()));
+  const nlohmann::json j = nlohmann::json::parse(json);
+  return j.contains(key) && j[key].is_number() ? j[key].get<double>() : std::nan("");
 }
 
 // The value after `keyword ` on its own line of a .vif model.
