@@ -102,6 +102,7 @@ inline Json report_json(const CGAL::Variational_implicit_3::Fitting_report& r, c
   for(const auto& p : t.places) places.push_back(point_json(p));
   j["topology"] = Json{{"input_euler", t.input_euler},
                        {"input_components", t.input_components},
+                       {"input_holes", t.input_holes},
                        {"result_euler", t.result_meshed ? Json(t.result_euler) : Json(nullptr)},
                        {"result_components", t.result_meshed ? Json(t.result_components) : Json(nullptr)},
                        {"kept", optional_json(t.kept)},

@@ -284,6 +284,9 @@ int run(const std::vector<std::string>& args)
   if(!quiet && topology.kept && !*topology.kept) {
     std::cerr << "topology: the checked mesh has Euler characteristic " << topology.result_euler << ", components "
               << topology.result_components << "; the input " << topology.input_euler << ", " << topology.input_components;
+    if(topology.input_holes > 0)
+      std::cerr << " (with a disc over each of its " << topology.input_holes << " holes: Euler characteristic "
+                << topology.input_euler + long(topology.input_holes) << ")";
     if(!topology.places.empty())
       std::cerr << "; it differs near (" << topology.places.front()[0] << ", " << topology.places.front()[1] << ", "
                 << topology.places.front()[2] << ")";

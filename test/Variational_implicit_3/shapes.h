@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Procedural closed meshes for tests that must run without the shared test meshes.
+// Procedural meshes for tests that must run without the shared test meshes.
 #ifndef VARIMP_TEST_SHAPES_H
 #define VARIMP_TEST_SHAPES_H
 
@@ -52,6 +52,25 @@ inline Soup sphere(double radius, int n, const Kernel::Point_3& c = Kernel::Poin
   }
   for(int i = 1; i + 1 < n; ++i)
     for(int j = 0; j < 2 * n; ++j) {
+      s.triangles.push_back({{id(i, j), id(i, j + 1), id(i + 1, j + 1)}});
+      s.triangles.push_back({{id(i, j), id(i + 1, j + 1), id(i + 1, j)}});
+    }
+  return s;
+}
+
+/// An open tube around the z axis (a cylinder without its ends: two holes), radius r, height h,
+/// n quads around and m along, split in two.
+inline Soup open_tube(double r, double h, int n, int m)
+{
+  Soup s;
+  for(int i = 0; i <= m; ++i)
+    for(int j = 0; j < n; ++j) {
+      const double a = 2 * M_PI * j / n;
+      s.points.push_back(Kernel::Point_3(r * std::cos(a), r * std::sin(a), h * (double(i) / m - 0.5)));
+    }
+  auto id = [&](int i, int j) { return std::size_t(i * n + (j + n) % n); };
+  for(int i = 0; i < m; ++i)
+    for(int j = 0; j < n; ++j) {
       s.triangles.push_back({{id(i, j), id(i, j + 1), id(i + 1, j + 1)}});
       s.triangles.push_back({{id(i, j), id(i + 1, j + 1), id(i + 1, j)}});
     }

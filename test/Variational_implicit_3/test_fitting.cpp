@@ -315,7 +315,8 @@ TEST(Fitting, OpenInputGivesAClosedSurfaceThatFollowsItAwayFromTheHole)
   EXPECT_EQ(r.topology.input_euler, 1);  // a disc
   ASSERT_TRUE(r.topology.result_meshed);
   EXPECT_EQ(r.topology.result_euler, 2);  // the sphere that caps the hole
-  EXPECT_FALSE(r.topology.kept.has_value());  // an open input's topology is not a surface's to keep
+  EXPECT_EQ(r.topology.input_holes, 1u);
+  EXPECT_EQ(r.topology.kept, std::optional<bool>(true));  // the disc closed by a disc
   Mesh m;
   VI::mesh_implicit_surface(f, m);
   EXPECT_TRUE(CGAL::is_closed(m));
@@ -323,6 +324,35 @@ TEST(Fitting, OpenInputGivesAClosedSurfaceThatFollowsItAwayFromTheHole)
   const Oracle truth(s);
   for(auto v : m.vertices())
     if(m.point(v).z() < 0.8) ASSERT_LT(truth.distance(m.point(v)), 3e-3 * r.diagonal) << m.point(v);
+}
+
+// The input's own surface is followed up to its holes' rims, where it must turn into the caps: an
+// open tube's ends. Before, samples within 1% of the diagonal of a rim did not count, and the tube's
+// rims lay 2.7 tolerances from the result.
+TEST(Fitting, OpenInputIsFollowedUpToItsHolesRims)
+{
+  const Soup s = open_tube(1.0, 2.0, 32, 16);
+  const double tol = 2e-3;
+  VI::Fitting_report r;
+  const Function f = fit(s, VI::Fitting_options().tolerance(tol), r);
+  EXPECT_TRUE(r.converged) << r.stop_reason;
+  EXPECT_EQ(r.input.boundary_loops, 2u);
+  EXPECT_EQ(r.topology.input_euler, 0);  // an annulus
+  EXPECT_EQ(r.topology.input_holes, 2u);
+  EXPECT_EQ(r.topology.result_euler, 2);  // capped at both ends: a sphere
+  EXPECT_EQ(r.topology.kept, std::optional<bool>(true));
+  Mesh m;
+  VI::mesh_implicit_surface(f, m);
+  ASSERT_TRUE(CGAL::is_closed(m));
+  const VI::Mesh_oracle_3<Mesh> result(m);
+  double rim = 0, wall = 0;  // the largest distances from the input's vertices to the result
+  for(const auto& p : s.points) {
+    double& worst = std::abs(std::abs(p.z()) - 1.0) < 1e-9 ? rim : wall;
+    worst = (std::max)(worst, CGAL::to_double(result.distance(p)) / r.diagonal);
+  }
+  EXPECT_LT(wall, 1.5 * tol);
+  EXPECT_LT(rim, 1.5 * tol);
+  RecordProperty("rim_in_tolerances", std::to_string(rim / tol));
 }
 
 TEST(Fitting, SameSeedSameBitsAndThreadCountsAgree)

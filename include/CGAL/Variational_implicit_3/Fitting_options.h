@@ -58,17 +58,20 @@ struct Fitting_topology
 {
   long input_euler = 0;                 ///< the input's Euler characteristic, V - E + F
   std::size_t input_components = 0;     ///< the input's connected components
+  std::size_t input_holes = 0;          ///< the input's boundary loops, each of which the result closes by a disc
   bool result_meshed = false;           ///< a checked mesh exists (the two figures below are its)
   long result_euler = 0;                ///< the checked mesh's Euler characteristic
   std::size_t result_components = 0;    ///< the checked mesh's connected components
   /// Whether both Euler characteristic and components agree, where the input has a topology to keep
-  /// and a mesh was checked; empty otherwise. An input has one where it is closed and manifold and
-  /// every face separates its inside from its outside (the faces with the inside on both sides,
+  /// and a mesh was checked; empty otherwise. An input has one where it is manifold and every face
+  /// separates its inside from its outside (the faces with the inside on both sides,
   /// `Fitting_report::inner_triangles`, at most 0.01% of its area: a few crossing faces leave the
-  /// solid's topology the surface's): an open input's caps change its topology by design, and the
-  /// sheets of a self-intersecting or overlapping input count as given, not as the solid they
-  /// bound. Where it has one, a checked mesh that does not keep it does not converge (see
-  /// `Fitting_options::mesh_check()`).
+  /// solid's topology the surface's); the sheets of a self-intersecting or overlapping input count
+  /// as given, not as the solid they bound. A closed input's Euler characteristic is kept as it is;
+  /// an open one's is kept as if a disc closed each hole (`input_euler + input_holes`): the result
+  /// closes each hole by a cap, and a cap that is not a disc (a handle or a tunnel across the hole)
+  /// is a wrong topology too. Where it has one, a checked mesh that does not keep it does not
+  /// converge (see `Fitting_options::mesh_check()`).
   std::optional<bool> kept;
   /// Where the checked mesh's topology differs from the input's (when `kept` is false), up to 10
   /// points 2% of the diagonal apart, user coordinates: where f's sign was found wrong inside a part

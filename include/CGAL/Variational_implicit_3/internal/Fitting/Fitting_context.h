@@ -71,7 +71,7 @@ struct Fitting_context
 
   // The meshers' bounding sphere: the box's circumsphere with a 10% margin (normalized radius).
   static constexpr double sphere_radius = 0.55;
-  static constexpr double rim_radius = 0.01;  // samples this close to a hole's rim do not count
+  static constexpr double rim_radius = 0.01;  // off-surface points this close to a hole's rim do not count
   // Samples above this fraction of the tolerance are candidates for new constraints: the maximum
   // over fresh samples fluctuates around its limit, and aiming only at samples above the tolerance
   // leaves a long tail of iterations that each add a handful of points.
@@ -86,12 +86,16 @@ struct Fitting_context
     for(const Point_3& p : oracle.points()) points.push_back(normalize(p));
   }
 
-  /// Samples the input with `s` from now on, and marks its holes' rims.
-  void set_sampler(const Surface_sampler& s)
+  /// Samples the input with `s` from now on, and marks its holes' rims. `surface_with_holes`: the
+  /// input is a surface the result must follow up to its rims (it has a topology to keep, see
+  /// Fitting_topology::kept); elsewhere a rim may run inside another part (the teapot's spout and
+  /// handle end in its body), and the samples near it do not count.
+  void set_sampler(const Surface_sampler& s, bool surface_with_holes)
   {
     sampler = &s;
     rim = Point_hash_grid(rim_radius);
     for(const Vec3& p : s.boundary_points(rim_radius / 4)) rim.insert(p);
+    follow_rims = surface_with_holes && !rim.empty();
   }
 
   Vec3 normalize(const Point_3& p) const
@@ -181,6 +185,7 @@ struct Fitting_context
   double tol, delta;
   const Surface_sampler* sampler = nullptr;
   Point_hash_grid rim{rim_radius};  // points along the holes' rims (set_sampler())
+  bool follow_rims = false;         // the input's samples count up to the rims, the volume over a hole is the cap's
 };
 
 } // namespace internal

@@ -81,8 +81,8 @@ public:
     // horse's 97k, where four pairs of faces cross (1.6e-5 of its area), and two slivers of
     // cheburashka's, which has no crossing (1.8e-6); the sheets of beast's limbs through its body
     // (1.4e-3) do not.
-    const bool keep_topology = report.input.closed_manifold() && sampler.total_area() - sampler.area() <= 1e-4 * sampler.total_area();
-    c_.set_sampler(sampler);
+    const bool keep_topology = report.input.manifold() && sampler.total_area() - sampler.area() <= 1e-4 * sampler.total_area();
+    c_.set_sampler(sampler, keep_topology);
     measure_.emplace(c_);
     check_.emplace(c_, *measure_, std::move(mesher_), keep_topology);
     selection_.seed();

@@ -78,7 +78,7 @@ public:
     std::vector<Candidate> surface;
     surface.reserve(s.size());
     for(const Surface_sample& x : s)
-      if(!c_.near_rim(x.p)) surface.push_back(Candidate{x.p, x.n, 0, 0});
+      if(c_.follow_rims || !c_.near_rim(x.p)) surface.push_back(Candidate{x.p, x.n, 0, 0});
 
     // Volume samples: uniform in the meshers' bounding sphere, and in a band around the surface.
     std::vector<Vec3> volume;
@@ -125,6 +125,7 @@ public:
       if(d <= c_.tol || Oracle::is_ambiguous(a.oriented_winding_number) || c_.near_rim(volume[i])) continue;
       if((fv[i] < 0) != a.inside) volume_sign_errors.emplace_back(volume[i], a.inside ? -d : d);
     }
+    drop_over_holes(volume_sign_errors);
     // The grid's nodes and the zero set's points cost three quarters of a measurement (spot at 6,500
     // centres: 0.32 s of 0.42 s). While the samples fail on their own and the grid has found nothing
     // in its last measurement, they are measured only every fourth iteration: no function passes
@@ -188,12 +189,33 @@ private:
       for(std::size_t i = b; i < e; ++i) at_nodes[i] = f.value(nodes[i]);
     });
     for(const auto& e : grid_->sign_errors(at_nodes)) m.sign_errors.emplace_back(e.p, e.signed_distance);
+    drop_over_holes(m.sign_errors);
     m.grid_sign_errors = m.sign_errors.size();
     m.weak_nodes = grid_->weak_nodes(at_nodes, c_.delta);
     for(const auto& e : m.weak_nodes)  // f below a quarter of the distance (capped at the offset)
       if(e.error > 0.25 * (std::min)(std::abs(e.signed_distance), c_.delta)) ++m.barely_signed;
     measure_zero_set(f, at_nodes, m);
     c_.report.seconds_evaluate += Context::seconds_since(t_eval);
+  }
+
+  // Where the input is followed up to its rims (follow_rims), drops the sign errors over a hole,
+  // those whose closest input point lies near its rim: there the inside is the cap's to choose. (A point near the rim itself never counts, see near_rim().) The
+  // winding number over a hole falls off like a soap film spanning it; holding the function to it
+  // would make the cap meet the input at an edge, which the input, followed up to its rim, cannot
+  // turn smoothly (an open tube stalled at 1.04 tolerances).
+  void drop_over_holes(std::vector<std::pair<Vec3, double>>& errors) const
+  {
+    if(!c_.follow_rims || errors.empty()) return;
+    const auto t_oracle = Clock::now();
+    std::vector<Vec3> p;
+    p.reserve(errors.size());
+    for(const auto& e : errors) p.push_back(e.first);
+    const auto closest = c_.oracle.closest_points(c_.user(p));
+    std::size_t kept = 0;
+    for(std::size_t i = 0; i < errors.size(); ++i)
+      if(!c_.near_rim(c_.normalize(closest[i].first))) errors[kept++] = errors[i];
+    errors.resize(kept);
+    c_.report.seconds_oracle += Context::seconds_since(t_oracle);
   }
 
   // A zero-set point on the segment [a, b], whose ends f separates, to within tol/10.

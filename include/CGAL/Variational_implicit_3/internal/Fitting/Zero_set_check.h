@@ -86,12 +86,14 @@ public:
     Fitting_topology t;
     t.input_euler = c_.report.input.euler_characteristic();
     t.input_components = c_.report.input.components;
+    t.input_holes = c_.report.input.boundary_loops;
     if(triangles.empty()) return t;
     const Soup_topology mesh = analyze_soup(points.size(), [&](std::size_t i) { return points[i]; }, triangles);
     t.result_meshed = true;
     t.result_euler = long(mesh.vertices) - long(mesh.edges) + long(triangles.size());
     t.result_components = mesh.number_of_components;
-    if(keep_topology_) t.kept = t.result_euler == t.input_euler && t.result_components == t.input_components;
+    if(keep_topology_)
+      t.kept = t.result_euler == t.input_euler + long(t.input_holes) && t.result_components == t.input_components;
     return t;
   }
 
