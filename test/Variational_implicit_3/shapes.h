@@ -6,7 +6,9 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Variational_implicit_3/read_triangle_soup.h>
 
+#include <array>
 #include <cmath>
+#include <map>
 
 namespace varimp_test {
 
@@ -74,6 +76,41 @@ inline Soup open_tube(double r, double h, int n, int m)
       s.triangles.push_back({{id(i, j), id(i, j + 1), id(i + 1, j + 1)}});
       s.triangles.push_back({{id(i, j), id(i + 1, j + 1), id(i + 1, j)}});
     }
+  return s;
+}
+
+/// A closed box [lo, hi], outward, n x n quads a face (split in two); its vertices are shared.
+inline Soup box(const Kernel::Point_3& lo, const Kernel::Point_3& hi, int n)
+{
+  Soup s;
+  std::map<std::array<double, 3>, std::size_t> index;
+  auto vertex = [&](const std::array<double, 3>& p) {
+    const auto [it, added] = index.emplace(p, s.points.size());
+    if(added) s.points.push_back(Kernel::Point_3(p[0], p[1], p[2]));
+    return it->second;
+  };
+  const std::array<double, 3> a{{lo.x(), lo.y(), lo.z()}}, b{{hi.x(), hi.y(), hi.z()}};
+  // One face: axis k fixed at a[k] or b[k]; u and v the other two axes, in the order that makes the
+  // quads face outward.
+  auto face = [&](int k, bool high) {
+    const int u = high ? (k + 1) % 3 : (k + 2) % 3, v = high ? (k + 2) % 3 : (k + 1) % 3;
+    auto at = [&](int i, int j) {
+      std::array<double, 3> p;
+      p[k] = high ? b[k] : a[k];
+      p[u] = a[u] + (b[u] - a[u]) * i / n;
+      p[v] = a[v] + (b[v] - a[v]) * j / n;
+      return vertex(p);
+    };
+    for(int i = 0; i < n; ++i)
+      for(int j = 0; j < n; ++j) {
+        s.triangles.push_back({{at(i, j), at(i + 1, j), at(i + 1, j + 1)}});
+        s.triangles.push_back({{at(i, j), at(i + 1, j + 1), at(i, j + 1)}});
+      }
+  };
+  for(int k = 0; k < 3; ++k) {
+    face(k, false);
+    face(k, true);
+  }
   return s;
 }
 

@@ -231,6 +231,31 @@ TEST(Fitting, HandleThatCannotBeRemovedIsReportedAtItsPlace)
   EXPECT_LT(nearest, 0.02 * r.diagonal);
 }
 
+// A fit stopped short is judged on the mesh it returns, both ways: its error is at least every
+// input vertex's distance to that mesh, whatever its samples' first-order distances say. A plate
+// thinner than the tolerance, after one round, has a zero set of a small part of it: its samples
+// said 22% where the plate lay up to 93% of the diagonal from the mesh (measured).
+TEST(Fitting, StoppedShortReportsTheInputsDistanceToItsMesh)
+{
+  const double thickness = 0.5e-3 * std::sqrt(8.0);  // half a tolerance of its diagonal
+  const Soup s = box(Kernel::Point_3(-1, -1, -thickness / 2), Kernel::Point_3(1, 1, thickness / 2), 12);
+  VI::Fitting_report r;
+  fit(s, VI::Fitting_options().max_iterations(1), r);
+  EXPECT_FALSE(r.converged);
+  EXPECT_EQ(r.stop_reason, "max_iterations");
+  ASSERT_FALSE(r.surface_triangles.empty());
+  Soup mesh;
+  for(const auto& p : r.surface_points) mesh.points.push_back(Kernel::Point_3(p[0], p[1], p[2]));
+  mesh.triangles = r.surface_triangles;
+  const Oracle returned(mesh);
+  double farthest = 0;
+  for(const auto& p : s.points) farthest = (std::max)(farthest, CGAL::to_double(returned.distance(p)) / r.diagonal);
+  EXPECT_GE(r.input_to_mesh, farthest * (1 - 1e-9));
+  EXPECT_GE(r.max_error, r.input_to_mesh);
+  ASSERT_FALSE(r.worst.empty());
+  EXPECT_DOUBLE_EQ(r.worst.front().error, r.max_error);  // the farthest point, first
+}
+
 // A hollow ball (outer sphere outward, inner one inward: a solid with a cavity) and the same with a
 // ball loose in the cavity: the fit keeps the cavity and the ball, every part meshed.
 TEST(Fitting, HollowSolidsKeepTheirCavitiesAndLooseParts)
@@ -699,7 +724,9 @@ TEST(FittingRealMesh, SpotBeyondTheDenseLimitConverges)
 // A broken mesh that stops short (teapot: 4 unwelded parts, 10 holes, self-intersections): the
 // result is no worse on its mesh than any function whose mesh was checked along the way. Before this
 // was enforced, the function with the lowest sample error (0.10%) was kept and its final mesh check
-// found 0.90%, against 0.35% for the function checked at iteration 22 (measured).
+// found 0.90%, against 0.35% for the function checked at iteration 22 (measured). The result's
+// max_error also holds the input's distance to its mesh (input_to_mesh), which the checks along the
+// way did not measure.
 TEST(FittingRealMesh, StoppedShortKeepsTheBestCheckedFunction)
 {
   const std::string path = shared_mesh("teapot.obj");
@@ -712,7 +739,7 @@ TEST(FittingRealMesh, StoppedShortKeepsTheBestCheckedFunction)
   for(const VI::Fitting_iteration& it : r.iterations)
     if(it.mesh_checked) {
       ++checked;
-      EXPECT_LE(r.max_error, it.max_error) << "iteration " << it.iteration;
+      EXPECT_LE(r.max_error, (std::max)(it.max_error, r.input_to_mesh)) << "iteration " << it.iteration;
     }
   EXPECT_GE(checked, 1u);
   EXPECT_DOUBLE_EQ(f.tolerance(), r.max_error);

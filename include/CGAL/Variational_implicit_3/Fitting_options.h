@@ -93,6 +93,10 @@ struct Fitting_report
   std::size_t centers = 0;                   ///< centres of the result
   double max_error = 0;                      ///< the result's max error, relative to the diagonal
   double mean_error = 0;                     ///< the result's mean error, relative to the diagonal
+  /// Of a fit that stopped short and was meshed once more (see `Fitting_options::mesh_check()`):
+  /// the largest distance from the input's samples and vertices to the returned mesh, relative to
+  /// the diagonal, and part of `max_error`; 0 otherwise (a converged fit's samples bound it).
+  double input_to_mesh = 0;
   std::size_t sign_errors = 0;               ///< the result's sign errors
   bool converged = false;                    ///< max_error <= tolerance with no sign errors
   /// False when the result encloses no volume: no point just inside the input has f < 0, or its
@@ -167,7 +171,8 @@ public:
   /// tips that run on past the input's — at the cost of one meshing per check (at most 8 checks; a
   /// fit still failing then stops with "mesh_check_limit"). A fit that stops short of the tolerance
   /// at a cap or a stall (not at the time budget or the callback) is meshed and measured once more,
-  /// so that its reported `max_error` is the mesh's; an earlier function whose check found less
+  /// both ways (the mesh's vertices against the input, the input's samples against the mesh), so
+  /// that its reported `max_error` is the mesh's; an earlier function whose check found less
   /// becomes the result instead.
   Fitting_options& mesh_check(bool b) { mesh_check_ = b; return *this; }
 

@@ -215,9 +215,11 @@ private:
     else m.unchecked = m.mesher_failed = true;
   }
 
-  // A fit that stops short of the tolerance (a cap, a stall) is judged on its mesh too: the error it
-  // reports is then the mesh's, which its samples underestimate (ogre: samples 0.125%, mesh 0.41%),
-  // and `varimp fit --mesh` writes that mesh. Not after the time budget or the caller's stop.
+  // A fit that stops short of the tolerance (a cap, a stall) is judged on its mesh too, both ways:
+  // the error it reports is then the mesh's, which its samples underestimate (ogre: samples 0.125%,
+  // mesh 0.41%; a plate half a tolerance thick, stopped at 20,000 centres: samples 12%, its input
+  // up to 90% of the diagonal from the mesh of what was left of it), and `varimp fit --mesh` writes
+  // that mesh. Not after the time budget or the caller's stop.
   // The best function by its samples may be worse on its mesh than an earlier one whose mesh was
   // checked (teapot: samples 0.10%, its mesh 0.90%, an earlier checked mesh 0.35%): then the
   // earlier one is the result.
@@ -244,13 +246,23 @@ private:
       publish(std::move(c.figures));
       report.surface_points = std::move(c.points);
       report.surface_triangles = std::move(c.triangles);
-      return;
+    } else {
+      std::vector<Fitting_error_location> worst = error_locations(m);
+      worst.insert(worst.end(), report.worst.begin(), report.worst.end());
+      report.worst = c_.spread_worst(std::move(worst));
+      report.surface_points.swap(check_->points());
+      report.surface_triangles.swap(check_->triangles());
     }
-    std::vector<Fitting_error_location> worst = error_locations(m);
-    worst.insert(worst.end(), report.worst.begin(), report.worst.end());
-    report.worst = c_.spread_worst(std::move(worst));
-    report.surface_points.swap(check_->points());
-    report.surface_triangles.swap(check_->triangles());
+    // The input against the mesh it gets: the samples' distance to the zero set is first-order.
+    if(report.surface_triangles.empty()) return;
+    const std::pair<Vec3, double> far = check_->farthest_input_point(report.surface_points, report.surface_triangles);
+    report.input_to_mesh = far.second;
+    if(far.second > report.max_error) {
+      report.max_error = far.second;
+      std::vector<Fitting_error_location> worst = report.worst;
+      worst.push_back(Fitting_error_location{Context::to_array(c_.user(far.first)), far.second});
+      report.worst = c_.spread_worst(std::move(worst));
+    }
   }
 
   // What the report says of the function it returns.

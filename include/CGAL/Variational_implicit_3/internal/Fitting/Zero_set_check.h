@@ -16,8 +16,15 @@
 #include <CGAL/Variational_implicit_3/internal/Soup_topology.h>
 #include <CGAL/Variational_implicit_3/internal/parallel.h>
 
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
+#include <CGAL/AABB_triangle_primitive.h>
+
+#include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
+#include <random>
 #include <utility>
 #include <vector>
 
@@ -112,6 +119,43 @@ public:
     const std::vector<Fitting_error_location> across = probe_across(f, m, found);
     thin_parts_.probe(f, m, found);
     for(const auto& l : c_.spread_worst(found.empty() ? across : std::move(found))) m.topology_places.push_back(l.point);
+  }
+
+  /// The input's point farthest from a mesh (given in user coordinates), normalized, and its
+  /// distance as a fraction of the diagonal: 20,000 random samples and every vertex (up to 100,000),
+  /// each to its closest point of the mesh (an AABB tree of its triangles). The samples' |f| / |grad
+  /// f| gives the distance to first order only, which means nothing where the zero set has gone: a
+  /// plate half a tolerance thick ended with a mesh of a small part of it (its input up to 90% of the
+  /// diagonal away) while its samples said 12%. Samples near a hole's rim count as in the measurement.
+  std::pair<Vec3, double> farthest_input_point(const std::vector<std::array<double, 3>>& points,
+                                               const std::vector<std::array<std::size_t, 3>>& triangles) const
+  {
+    typedef typename Oracle::Geom_traits Gt;
+    typedef typename Gt::Triangle_3 Triangle_3;
+    typedef CGAL::AABB_triangle_primitive<Gt, typename std::vector<Triangle_3>::const_iterator> Primitive;
+    typedef CGAL::AABB_tree<CGAL::AABB_traits<Gt, Primitive>> Tree;
+    if(triangles.empty()) return {Vec3{{0, 0, 0}}, std::numeric_limits<double>::infinity()};
+    const auto t_oracle = Clock::now();
+    std::vector<Triangle_3> faces;
+    faces.reserve(triangles.size());
+    for(const auto& t : triangles) {
+      auto p = [&](std::size_t k) { return Point_3(points[t[k]][0], points[t[k]][1], points[t[k]][2]); };
+      faces.emplace_back(p(0), p(1), p(2));
+    }
+    Tree tree(faces.begin(), faces.end());
+    tree.accelerate_distance_queries();
+    std::mt19937_64 rng(c_.options.seed());
+    std::vector<Surface_sample> s = c_.sampler->random_samples(20000, rng);
+    const std::vector<Surface_sample> v = c_.sampler->vertex_samples(100000, rng);
+    s.insert(s.end(), v.begin(), v.end());
+    std::vector<double> d(s.size(), 0.0);
+    parallel_for_ranges(s.size(), 256, [&](std::size_t b, std::size_t e) {
+      for(std::size_t i = b; i < e; ++i)
+        if(c_.follow_rims || !c_.near_rim(s[i].p)) d[i] = std::sqrt(CGAL::to_double(tree.squared_distance(c_.user(s[i].p))));
+    });
+    c_.report.seconds_mesh_check += Context::seconds_since(t_oracle);
+    const std::size_t far = std::size_t(std::max_element(d.begin(), d.end()) - d.begin());
+    return {s[far].p, d[far] / c_.diagonal};
   }
 
 private:
