@@ -77,10 +77,11 @@ inline void mesh_zero_set_for_check(const Cubic_rbf_model& model, std::vector<st
 /// rims, and zero-set and volume points whose closest input point lies within 1% of the diagonal of
 /// a rim (over a hole, where the cap is free) do not; elsewhere the input's samples that close to a
 /// rim do not count either. Volume points that close to a rim, and volume samples whose winding
-/// number is ambiguous, never count: an open surface cannot be followed across its holes. An input whose every feature lies
-/// below the tolerance or the offset can give a function that encloses no volume: the report says so
-/// (`Fitting_report::encloses_volume` false, `max_error` infinite). The loop stops within about a
-/// second of `options.cancel_flag()` being raised, with the best function so far.
+/// number is ambiguous, never count: an open surface cannot be followed across its holes. An input
+/// whose every feature lies below the tolerance or the offset can give a function that encloses no
+/// volume: the report says so (`Fitting_report::encloses_volume` false, `max_error` infinite). The
+/// loop stops within about a second of `options.cancel_flag()` being raised, with the best function
+/// so far.
 ///
 /// \param oracle the surface to follow (distances and inside/outside)
 /// \param options tolerance, caps, offset, seed, threads, callbacks

@@ -101,7 +101,7 @@ struct Mesh_facts
   long euler_characteristic() const { return long(vertices) - long(edges) + long(faces); }
   /// Closed and manifold at its edges and vertices: a surface whose Euler characteristic and
   /// components say what its topology is.
-  bool closed_manifold() const { return closed && non_manifold_vertices == 0; }
+  bool closed_manifold() const { return closed && manifold(); }
   /// Manifold at its edges and vertices, closed or with holes (`boundary_loops`).
   bool manifold() const { return non_manifold_edges == 0 && non_manifold_vertices == 0; }
 };

@@ -119,6 +119,9 @@ struct Fitting_context
     return {{CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())}};
   }
   bool near_rim(const Vec3& u) const { return !rim.empty() && rim.has_point_within(u, rim_radius); }
+  /// Whether an input sample at `u` counts: up to the rims where the input is followed there
+  /// (follow_rims), else away from them.
+  bool sample_counts(const Vec3& u) const { return follow_rims || !near_rim(u); }
 
   /// \throws Interrupted_error once the caller's cancel flag is raised.
   void poll() const { throw_if_cancelled(options.cancel_flag()); }

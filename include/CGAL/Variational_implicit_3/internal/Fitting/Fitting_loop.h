@@ -259,9 +259,8 @@ private:
     report.input_to_mesh = far.second;
     if(far.second > report.max_error) {
       report.max_error = far.second;
-      std::vector<Fitting_error_location> worst = report.worst;
-      worst.push_back(Fitting_error_location{Context::to_array(c_.user(far.first)), far.second});
-      report.worst = c_.spread_worst(std::move(worst));
+      report.worst.push_back(Fitting_error_location{Context::to_array(c_.user(far.first)), far.second});
+      report.worst = c_.spread_worst(std::move(report.worst));
     }
   }
 

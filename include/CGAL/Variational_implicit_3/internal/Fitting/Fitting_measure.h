@@ -78,7 +78,7 @@ public:
     std::vector<Candidate> surface;
     surface.reserve(s.size());
     for(const Surface_sample& x : s)
-      if(c_.follow_rims || !c_.near_rim(x.p)) surface.push_back(Candidate{x.p, x.n, 0, 0});
+      if(c_.sample_counts(x.p)) surface.push_back(Candidate{x.p, x.n, 0, 0});
 
     // Volume samples: uniform in the meshers' bounding sphere, and in a band around the surface.
     std::vector<Vec3> volume;
@@ -199,10 +199,11 @@ private:
   }
 
   // Where the input is followed up to its rims (follow_rims), drops the sign errors over a hole,
-  // those whose closest input point lies near its rim: there the inside is the cap's to choose. (A point near the rim itself never counts, see near_rim().) The
-  // winding number over a hole falls off like a soap film spanning it; holding the function to it
-  // would make the cap meet the input at an edge, which the input, followed up to its rim, cannot
-  // turn smoothly (an open tube stalled at 1.04 tolerances).
+  // those whose closest input point lies near its rim: there the inside is the cap's to choose (a
+  // point near the rim itself never counts, see near_rim()). The winding number over a hole falls
+  // off like a soap film spanning it; holding the function to it would make the cap meet the input
+  // at an edge, which the input, followed up to its rim, cannot turn smoothly (an open tube stalled
+  // at 1.04 tolerances).
   void drop_over_holes(std::vector<std::pair<Vec3, double>>& errors) const
   {
     if(!c_.follow_rims || errors.empty()) return;

@@ -23,7 +23,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <limits>
 #include <random>
 #include <utility>
 #include <vector>
@@ -127,6 +126,7 @@ public:
   /// f| gives the distance to first order only, which means nothing where the zero set has gone: a
   /// plate half a tolerance thick ended with a mesh of a small part of it (its input up to 90% of the
   /// diagonal away) while its samples said 12%. Samples near a hole's rim count as in the measurement.
+  /// The mesh has at least one triangle.
   std::pair<Vec3, double> farthest_input_point(const std::vector<std::array<double, 3>>& points,
                                                const std::vector<std::array<std::size_t, 3>>& triangles) const
   {
@@ -134,7 +134,6 @@ public:
     typedef typename Gt::Triangle_3 Triangle_3;
     typedef CGAL::AABB_triangle_primitive<Gt, typename std::vector<Triangle_3>::const_iterator> Primitive;
     typedef CGAL::AABB_tree<CGAL::AABB_traits<Gt, Primitive>> Tree;
-    if(triangles.empty()) return {Vec3{{0, 0, 0}}, std::numeric_limits<double>::infinity()};
     const auto t_oracle = Clock::now();
     std::vector<Triangle_3> faces;
     faces.reserve(triangles.size());
@@ -151,7 +150,7 @@ public:
     std::vector<double> d(s.size(), 0.0);
     parallel_for_ranges(s.size(), 256, [&](std::size_t b, std::size_t e) {
       for(std::size_t i = b; i < e; ++i)
-        if(c_.follow_rims || !c_.near_rim(s[i].p)) d[i] = std::sqrt(CGAL::to_double(tree.squared_distance(c_.user(s[i].p))));
+        if(c_.sample_counts(s[i].p)) d[i] = std::sqrt(CGAL::to_double(tree.squared_distance(c_.user(s[i].p))));
     });
     c_.report.seconds_mesh_check += Context::seconds_since(t_oracle);
     const std::size_t far = std::size_t(std::max_element(d.begin(), d.end()) - d.begin());
