@@ -242,6 +242,30 @@ TEST(SurfaceMesher, SameFunctionSameMeshWhateverTheHeapHeld)
   EXPECT_TRUE(first == second) << "two meshes of one function differ (" << first.size() << " vs " << second.size() << " bytes)";
 }
 
+// The zero set inside the given sphere only, closed by the sphere where f < 0 on it, as Mesh_3's:
+// Implicit_surface_3's own sphere is centred on a seed and reaches beyond the given one, and a zero
+// set cut by it has a boundary that the manifold refinement never finishes (a fitted bowl's mesh
+// check ran 927 s).
+TEST(SurfaceMesher, MeshesInsideItsSphereOnly)
+{
+  struct Cylinder  // infinite, radius 0.5 around the z axis: it leaves every sphere
+  {
+    double operator()(const Point& p) const { return std::sqrt(p.x() * p.x() + p.y() * p.y()) - 0.5; }
+  };
+  // The seed off the centre: Implicit_surface_3's sphere is then 1.6 around it.
+  const auto f = VI::make_bounded_implicit(Cylinder{}, Sphere(Point(0, 0, 0), 1), {Point(0, 0, 0.6)});
+  Mesh m;
+  VI::mesh_implicit_surface(f, m, VI::Surface_meshing_options().facet_size(0.1).facet_distance(2e-3));
+  ASSERT_GT(m.number_of_faces(), 1000u);
+  EXPECT_TRUE(CGAL::is_closed(m));
+  EXPECT_EQ(components(m), 1u);
+  double farthest = 0;
+  for(auto v : m.vertices()) farthest = (std::max)(farthest, std::sqrt(CGAL::squared_distance(m.point(v), Point(0, 0, 0))));
+  EXPECT_LT(farthest, 1 + 1e-3);
+  const double expected = 4.0 / 3.0 * pi * (1 - std::pow(1 - 0.25, 1.5));  // the ball's part inside the cylinder
+  EXPECT_NEAR(PMP::volume(m), expected, 0.01 * expected);
+}
+
 // --------------------------------------------------------------------------------------- Mesh_3
 
 TEST(Mesh3, NestedComponentsComeOutWholeWithBothMeshers)

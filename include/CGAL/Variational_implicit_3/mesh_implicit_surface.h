@@ -124,18 +124,31 @@ typedef CGAL::Delaunay_triangulation_3<
             Surface_mesher_traits, CGAL::Surface_mesh_cell_base_3<Surface_mesher_traits>>>>>
     Surface_mesher_triangulation;
 
-// `f` that throws Interrupted_error once `flag` is raised: what the mesher evaluates, so that a
-// meshing stops at its next evaluation (Surface_mesher has no hook of its own).
+// What Surface_mesher evaluates: `f` inside the sphere (`centre`, `radius`) and, beyond it, the
+// larger of f and the distance to the sphere. Its zero set is f's within the sphere, closed by the
+// sphere where f < 0 on it: the domain Mesh_3 meshes too. Implicit_surface_3 wants f < 0 at its own
+// sphere's centre, so that sphere is centred on a seed and reaches beyond the given one, where
+// nothing measured a fitted f: a zero set that went on out there was cut by Implicit_surface_3's
+// sphere into a surface with a boundary, which Surface_mesher's manifold refinement never finishes
+// (a fitted bowl: 1.1 million vertices after two minutes, most of them 0.7-0.9 diagonals from the
+// bowl; the fit's mesh check of it ran for 927 s). Throws Interrupted_error once `flag` is raised,
+// so that a meshing stops at its next evaluation (Surface_mesher has no hook of its own).
 template <class Function>
-struct Cancellable_function
+struct Function_in_sphere
 {
   const Function* f;
+  std::array<double, 3> centre;
+  double radius;
   const std::atomic<bool>* flag;
   template <class Point_3>
-  auto operator()(const Point_3& p) const
+  double operator()(const Point_3& p) const
   {
     throw_if_cancelled(flag);
-    return (*f)(p);
+    const double value = double(CGAL::to_double((*f)(p)));
+    const double dx = CGAL::to_double(p.x()) - centre[0], dy = CGAL::to_double(p.y()) - centre[1],
+                 dz = CGAL::to_double(p.z()) - centre[2];
+    const double beyond = std::sqrt(dx * dx + dy * dy + dz * dz) - radius;
+    return beyond > 0 ? (std::max)(value, beyond) : value;
   }
 };
 
@@ -230,8 +243,10 @@ std::vector<std::pair<Point_3, Point_3>> seed_brackets(const Function& f, const 
 /// \ingroup PkgVariationalImplicit3Ref
 /// Meshes the zero set of `f` inside the sphere (`centre`, `radius`) with CGAL's Surface_mesher
 /// (`Implicit_surface_3` + `make_surface_mesh`, manifold output) into `out`, oriented outward
-/// (f < 0 inside). Rays from every point of `inner_points` (f < 0 there) seed the mesher, so that each
-/// part of the surface is found; the result is deterministic.
+/// (f < 0 inside). What lies beyond the sphere is outside: where f < 0 on the sphere, the mesh is
+/// closed by a piece of it, as Mesh_3's (`make_implicit_mesh_3()`) is. Rays from every point of
+/// `inner_points` (f < 0 there) seed the mesher, so that each part of the surface is found; the
+/// result is deterministic.
 ///
 /// \tparam Function callable with `Point_3` of `Surface_mesh_default_triangulation_3`'s traits
 ///         (Epick), returning a number; negative inside
@@ -245,13 +260,13 @@ void mesh_implicit_surface(const Function& user_function, const std::array<doubl
                            const std::vector<std::array<double, 3>>& inner_points, TriangleMesh& out,
                            const Surface_meshing_options& options = Surface_meshing_options())
 {
-  const internal::Cancellable_function<Function> f{&user_function, options.cancel_flag()};
+  const internal::Function_in_sphere<Function> f{&user_function, centre, radius, options.cancel_flag()};
   typedef internal::Surface_mesher_triangulation Tr;
   typedef CGAL::Complex_2_in_triangulation_3<Tr> C2t3;
   typedef Tr::Geom_traits GT;
   typedef GT::Point_3 Point_3;
   typedef GT::Vector_3 Vector_3;
-  typedef internal::Zero_set_surface_3<GT, internal::Cancellable_function<Function>> Surface;  // Implicit_surface_3, fewer evaluations
+  typedef internal::Zero_set_surface_3<GT, internal::Function_in_sphere<Function>> Surface;  // Implicit_surface_3, fewer evaluations
 
   const std::pair<double, double> criteria_sd = internal::checked_facet_criteria(radius, options);
   const double size = criteria_sd.first, distance = criteria_sd.second;

@@ -23,6 +23,7 @@
 #define CGAL_VARIATIONAL_IMPLICIT_3_INTERNAL_ZERO_SET_SURFACE_3_H
 
 #include <CGAL/Implicit_surface_3.h>
+#include <CGAL/Kernel/global_functions.h>
 #include <CGAL/Object.h>
 #include <CGAL/Surface_mesher/Implicit_surface_oracle_3.h>
 #include <CGAL/Surface_mesher/Sphere_oracle_3.h>
