@@ -50,6 +50,7 @@ inline Json iteration_json(const CGAL::Variational_implicit_3::Fitting_iteration
               {"max_zero_set_error", it.max_zero_set_error},
               {"mean_error", it.mean_error},
               {"sign_errors", it.sign_errors},
+              {"farthest_sign_error", it.farthest_sign_error},
               {"solver_iterations", it.solver_iterations},
               {"interpolation_residual", it.interpolation_residual},
               {"mesh_checked", it.mesh_checked},

@@ -540,9 +540,10 @@ TEST(Fitting, CancelFlagStopsWithTheBestFunctionSoFar)
   ASSERT_EQ(r.iterations.size(), 2u);
   ASSERT_EQ(models.size(), 2u);
   EXPECT_EQ(r.mesh_checks, 0u);  // stopped: no final meshing behind the caller's back
-  // The better one: fewer sign errors first, then the smaller maximum error.
-  const auto key = [](const VI::Fitting_iteration& it) { return std::make_pair(it.sign_errors, it.max_error); };
-  const std::size_t k = key(r.iterations[1]) <= key(r.iterations[0]) ? 1 : 0;
+  // The better one: the nearer to the input by its largest error or its farthest sign error.
+  const auto key = [](const VI::Fitting_iteration& it) { return (std::max)(it.max_error, it.farthest_sign_error); };
+  for(const auto& it : r.iterations) EXPECT_EQ(it.farthest_sign_error > 0, it.sign_errors > 0) << it.iteration;
+  const std::size_t k = key(r.iterations[1]) < key(r.iterations[0]) ? 1 : 0;  // a tie keeps the first
   EXPECT_EQ(r.centers, r.iterations[k].centers);
   EXPECT_DOUBLE_EQ(r.max_error, r.iterations[k].max_error);
   EXPECT_EQ(r.sign_errors, r.iterations[k].sign_errors);

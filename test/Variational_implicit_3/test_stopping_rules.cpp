@@ -71,11 +71,20 @@ TEST(StoppingRules, AFunctionPassesOnlyWithinTheToleranceConfirmedAndOfTheInputs
   EXPECT_FALSE(VI::internal::only_topology_fails(handle, tol));
 }
 
-TEST(StoppingRules, AnySignErrorScoresWorseThanEveryDistance)
+TEST(StoppingRules, FunctionsCompareByTheirDistanceToTheInput)
 {
+  Measurement near, far;
+  near.max_error = far.max_error = 2 * tol;
+  EXPECT_EQ(VI::internal::score_of(near), 2 * tol);
+  // Wrongly signed points count by how far from the input they lie, not by their number.
+  for(int i = 0; i < 19; ++i) near.sign_errors.push_back({{{0, 0, 0}}, i % 2 ? 1.5 * tol : -1.5 * tol});
+  far.sign_errors.push_back({{{0, 0, 0}}, -40 * tol});
+  EXPECT_EQ(VI::internal::score_of(near), 2 * tol);
+  EXPECT_EQ(VI::internal::score_of(far), 40 * tol);
+  EXPECT_LT(VI::internal::score_of(near), VI::internal::score_of(far));
+  near.max_error = tol;  // the sign errors are now the farther error
+  EXPECT_EQ(VI::internal::score_of(near), 1.5 * tol);
   EXPECT_LT(VI::internal::score_of(0.4, 0), VI::internal::score_of(0.5, 0));
-  EXPECT_LT(VI::internal::score_of(0.9, 0), VI::internal::score_of(1e-6, 1));
-  EXPECT_LT(VI::internal::score_of(0.5, 1), VI::internal::score_of(0.5, 2));
 }
 
 TEST(StoppingRules, TheWorstPointIsWhereTheLargerErrorOfBothDirectionsLies)

@@ -32,6 +32,9 @@ struct Fitting_iteration
   double max_zero_set_error = 0;///< zero set -> input: max distance to the mesh of zero-set points (grid-edge crossings, seed rays, and the vertices of the mesh check when it ran); NaN (null in a report) in an iteration that left the grid and the zero set out (while the samples fail and the grid's last measurement found nothing, three iterations in four)
   double mean_error = 0;        ///< mean of the same
   std::size_t sign_errors = 0;  ///< volume samples farther than the tolerance from the mesh where f has the wrong sign
+  /// The distance to the input of the farthest of them, relative to the diagonal (0 if none): a fit
+  /// that stops short keeps the function whose larger of this and `max_error` is the smallest.
+  double farthest_sign_error = 0;
   std::size_t solver_iterations = 0;  ///< conjugate-gradient iterations of this iteration's solve (0: dense solve)
   double interpolation_residual = 0;  ///< max |value - f| at the constraints after the solve, relative to the diagonal
   bool mesh_checked = false;    ///< the zero set was meshed and every vertex measured (see `Fitting_options::mesh_check()`)

@@ -130,9 +130,8 @@ public:
       report.iterations.push_back(fi);
       worst_trail_.push_back(worst_point(m));
 
-      // Keep the best function seen: a converged one, else no sign errors first, then the smallest
-      // maximum error.
-      const double score = score_of(m.max_error, m.sign_errors.size());
+      // Keep the best function seen: a converged one, else the one nearest the input (score_of).
+      const double score = score_of(m);
       if(m.mesh_checked && !m.mesher_failed && !passes(m) && score < best_checked_.score)
         best_checked_ = Checked{score, model_of(f), figures_of(m), check_->points(), check_->triangles()};
       if(passes(m) || score < best_score) {
@@ -198,6 +197,7 @@ private:
     fi.max_zero_set_error = m.zero_set_measured ? m.max_zero_set_error : std::numeric_limits<double>::quiet_NaN();
     fi.mean_error = m.mean_error;
     fi.sign_errors = m.sign_errors.size();
+    fi.farthest_sign_error = farthest_sign_error(m);
     fi.mesh_checked = m.mesh_checked;
     fi.topology_kept = m.topology_kept;
     fi.seconds = Context::seconds_since(c_.start);
@@ -240,7 +240,7 @@ private:
     report.max_error = (std::max)(report.max_error, m.max_zero_set_error);
     check_->check_topology(Current_function::of(snapshot), m);
     report.topology.places = m.topology_places;
-    if(best_checked_.score < score_of(report.max_error, report.sign_errors)) {
+    if(best_checked_.score < score_of(report.max_error, best_sign_error_)) {
       Checked& c = best_checked_;
       best = std::move(c.model);
       publish(std::move(c.figures));
@@ -267,7 +267,7 @@ private:
   // What the report says of the function it returns.
   struct Figures
   {
-    double max_error = 0, mean_error = 0;
+    double max_error = 0, mean_error = 0, farthest_sign_error = 0;
     std::size_t sign_errors = 0, centers = 0;
     std::vector<Fitting_error_location> worst;
     std::vector<std::array<double, 3>> topology_places;
@@ -275,7 +275,7 @@ private:
 
   Figures figures_of(const Measurement& m) const
   {
-    return Figures{m.max_error, m.mean_error, m.sign_errors.size(), solver_.size(), c_.spread_worst(error_locations(m)), m.topology_places};
+    return Figures{m.max_error, m.mean_error, farthest_sign_error(m), m.sign_errors.size(), solver_.size(), c_.spread_worst(error_locations(m)), m.topology_places};
   }
 
   void publish(Figures r)
@@ -284,6 +284,7 @@ private:
     report.max_error = r.max_error;
     report.mean_error = r.mean_error;
     report.sign_errors = r.sign_errors;
+    best_sign_error_ = r.farthest_sign_error;
     report.centers = r.centers;
     report.worst = std::move(r.worst);
     report.topology.places = std::move(r.topology_places);
@@ -355,6 +356,7 @@ private:
   Constraint_selection<Oracle> selection_;
   Cubic_rbf_solver solver_;
   Checked best_checked_;
+  double best_sign_error_ = 0;  // the published function's farthest sign error
   std::vector<Vec3> worst_trail_;  // where each iteration's largest error lay (stalled())
 };
 

@@ -12,7 +12,9 @@
 #include <CGAL/Variational_implicit_3/internal/Fitting/Surface_sampler.h>
 #include <CGAL/Variational_implicit_3/internal/Fitting/Validation_grid.h>
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstddef>
 #include <limits>
 #include <optional>
@@ -62,11 +64,24 @@ inline bool passes(const Measurement& m, double tol)
 /// Within the tolerance everywhere, but not of the input's topology.
 inline bool only_topology_fails(const Measurement& m, double tol) { return m.topology_kept == false && within_tolerance(m, tol); }
 
-/// Functions compare by their largest error, any sign error counting more than every distance.
-inline double score_of(double max_error, std::size_t sign_errors)
+/// The distance to the input of a measurement's farthest wrongly signed point (a fraction of the
+/// diagonal; 0 if none): the function's solid differs from the input's that far from the input.
+inline double farthest_sign_error(const Measurement& m)
 {
-  return max_error + (sign_errors == 0 ? 0.0 : 1.0 + double(sign_errors));
+  double d = 0;
+  for(const auto& e : m.sign_errors) d = (std::max)(d, std::abs(e.second));
+  return d;
 }
+
+/// Functions compare by how far they are from the input, in fractions of the diagonal: the larger
+/// of their largest error and their farthest sign error. Counting sign errors above every distance,
+/// as before, made a plate half a tolerance thick return a function whose samples lay 4.7% away
+/// (16 sign errors) over one at 1.1% (19 sign errors, none farther than 1.1%).
+inline double score_of(double max_error, double farthest_sign_error)
+{
+  return (std::max)(max_error, farthest_sign_error);
+}
+inline double score_of(const Measurement& m) { return score_of(m.max_error, farthest_sign_error(m)); }
 
 /// Where a measurement's largest error lies.
 inline Vec3 worst_point(const Measurement& m)
