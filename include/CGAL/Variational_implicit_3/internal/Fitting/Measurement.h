@@ -76,7 +76,7 @@ inline double farthest_sign_error(const Measurement& m)
 /// Functions compare by how far they are from the input, in fractions of the diagonal: the larger
 /// of their largest error and their farthest sign error. Counting sign errors above every distance,
 /// as before, made a plate half a tolerance thick return a function whose samples lay 4.7% away
-/// (16 sign errors) over one at 1.1% (19 sign errors, none farther than 1.1%).
+/// (16 sign errors) over one at 1.1% (19 sign errors): by distance the second is the nearer.
 inline double score_of(double max_error, double farthest_sign_error)
 {
   return (std::max)(max_error, farthest_sign_error);
