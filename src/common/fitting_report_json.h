@@ -94,6 +94,7 @@ inline Json report_json(const CGAL::Variational_implicit_3::Fitting_report& r, c
   j["mean_error"] = r.mean_error;
   j["input_to_mesh"] = r.input_to_mesh;
   j["sign_errors"] = r.sign_errors;
+  j["farthest_sign_error"] = r.farthest_sign_error;
   j["converged"] = r.converged;
   j["stop_reason"] = r.stop_reason;
   j["outcome"] = outcome;

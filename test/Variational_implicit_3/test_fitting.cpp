@@ -547,6 +547,7 @@ TEST(Fitting, CancelFlagStopsWithTheBestFunctionSoFar)
   EXPECT_EQ(r.centers, r.iterations[k].centers);
   EXPECT_DOUBLE_EQ(r.max_error, r.iterations[k].max_error);
   EXPECT_EQ(r.sign_errors, r.iterations[k].sign_errors);
+  EXPECT_DOUBLE_EQ(r.farthest_sign_error, r.iterations[k].farthest_sign_error);
   EXPECT_EQ(f.number_of_centers(), r.centers);
   EXPECT_EQ(f.model().weights, models[k].weights);
   EXPECT_DOUBLE_EQ(f.tolerance(), r.max_error);

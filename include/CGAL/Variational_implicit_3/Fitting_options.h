@@ -101,6 +101,7 @@ struct Fitting_report
   /// the diagonal, and part of `max_error`; 0 otherwise (a converged fit's samples bound it).
   double input_to_mesh = 0;
   std::size_t sign_errors = 0;               ///< the result's sign errors
+  double farthest_sign_error = 0;            ///< the result's farthest sign error (see `Fitting_iteration`)
   bool converged = false;                    ///< max_error <= tolerance with no sign errors
   /// False when the result encloses no volume: no point just inside the input has f < 0, or its
   /// mesh check found no surface to mesh — typically every feature of the input lies below the

@@ -240,7 +240,7 @@ private:
     report.max_error = (std::max)(report.max_error, m.max_zero_set_error);
     check_->check_topology(Current_function::of(snapshot), m);
     report.topology.places = m.topology_places;
-    if(best_checked_.score < score_of(report.max_error, best_sign_error_)) {
+    if(best_checked_.score < score_of(report.max_error, report.farthest_sign_error)) {
       Checked& c = best_checked_;
       best = std::move(c.model);
       publish(std::move(c.figures));
@@ -284,7 +284,7 @@ private:
     report.max_error = r.max_error;
     report.mean_error = r.mean_error;
     report.sign_errors = r.sign_errors;
-    best_sign_error_ = r.farthest_sign_error;
+    report.farthest_sign_error = r.farthest_sign_error;
     report.centers = r.centers;
     report.worst = std::move(r.worst);
     report.topology.places = std::move(r.topology_places);
@@ -356,7 +356,6 @@ private:
   Constraint_selection<Oracle> selection_;
   Cubic_rbf_solver solver_;
   Checked best_checked_;
-  double best_sign_error_ = 0;  // the published function's farthest sign error
   std::vector<Vec3> worst_trail_;  // where each iteration's largest error lay (stalled())
 };
 
