@@ -242,28 +242,37 @@ TEST(SurfaceMesher, SameFunctionSameMeshWhateverTheHeapHeld)
   EXPECT_TRUE(first == second) << "two meshes of one function differ (" << first.size() << " vs " << second.size() << " bytes)";
 }
 
-// The zero set inside the given sphere only, closed by the sphere where f < 0 on it, as Mesh_3's:
-// Implicit_surface_3's own sphere is centred on a seed and reaches beyond the given one, and a zero
-// set cut by it has a boundary that the manifold refinement never finishes (a fitted bowl's mesh
-// check ran 927 s).
+// The zero set inside the given sphere only, closed by the sphere where f < 0 on it, with both
+// meshers: Implicit_surface_3's own sphere is centred on a seed and reaches beyond the given one, and
+// a zero set cut by it has a boundary that the manifold refinement never finishes (a fitted bowl's
+// mesh check ran 927 s); Labeled_mesh_domain_3 labels points beyond its sphere by f, so that the
+// domain had no bound (22 GB and no end).
+namespace {
+struct Cylinder  // infinite, radius 0.5 around the z axis: it leaves every sphere
+{
+  double operator()(const Point& p) const { return std::sqrt(p.x() * p.x() + p.y() * p.y()) - 0.5; }
+};
+
+void expect_ball_inside_cylinder(const Mesh& m, const std::string& what)
+{
+  ASSERT_GT(m.number_of_faces(), 1000u) << what;
+  EXPECT_TRUE(CGAL::is_closed(m)) << what;
+  EXPECT_EQ(components(m), 1u) << what;
+  double farthest = 0;
+  for(auto v : m.vertices()) farthest = (std::max)(farthest, std::sqrt(CGAL::squared_distance(m.point(v), Point(0, 0, 0))));
+  EXPECT_LT(farthest, 1 + 1e-3) << what;
+  const double expected = 4.0 / 3.0 * pi * (1 - std::pow(1 - 0.25, 1.5));  // the ball's part inside the cylinder
+  EXPECT_NEAR(PMP::volume(m), expected, 0.01 * expected) << what;
+}
+} // namespace
+
 TEST(SurfaceMesher, MeshesInsideItsSphereOnly)
 {
-  struct Cylinder  // infinite, radius 0.5 around the z axis: it leaves every sphere
-  {
-    double operator()(const Point& p) const { return std::sqrt(p.x() * p.x() + p.y() * p.y()) - 0.5; }
-  };
   // The seed off the centre: Implicit_surface_3's sphere is then 1.6 around it.
   const auto f = VI::make_bounded_implicit(Cylinder{}, Sphere(Point(0, 0, 0), 1), {Point(0, 0, 0.6)});
   Mesh m;
   VI::mesh_implicit_surface(f, m, VI::Surface_meshing_options().facet_size(0.1).facet_distance(2e-3));
-  ASSERT_GT(m.number_of_faces(), 1000u);
-  EXPECT_TRUE(CGAL::is_closed(m));
-  EXPECT_EQ(components(m), 1u);
-  double farthest = 0;
-  for(auto v : m.vertices()) farthest = (std::max)(farthest, std::sqrt(CGAL::squared_distance(m.point(v), Point(0, 0, 0))));
-  EXPECT_LT(farthest, 1 + 1e-3);
-  const double expected = 4.0 / 3.0 * pi * (1 - std::pow(1 - 0.25, 1.5));  // the ball's part inside the cylinder
-  EXPECT_NEAR(PMP::volume(m), expected, 0.01 * expected);
+  expect_ball_inside_cylinder(m, "Surface_mesher");
 }
 
 // --------------------------------------------------------------------------------------- Mesh_3
@@ -287,6 +296,14 @@ TEST(Mesh3, NestedComponentsComeOutWholeWithBothMeshers)
     const double expected = ball_volume(2) - ball_volume(1.5) + ball_volume(0.5) + ball_volume(0.6);
     EXPECT_NEAR(PMP::volume(*m), expected, 0.02 * expected) << what;
   }
+}
+
+TEST(Mesh3, MeshesInsideItsSphereOnly)
+{
+  const auto f = VI::make_bounded_implicit(Cylinder{}, Sphere(Point(0, 0, 0), 1), {Point(0, 0, 0.6)});
+  Mesh m;
+  VI::mesh_implicit_surface_with_mesh_3(f, m, VI::Surface_meshing_options().facet_size(0.1).facet_distance(2e-3));
+  expect_ball_inside_cylinder(m, "Mesh_3");
 }
 
 TEST(Mesh3, VolumeMeshHasTetrahedraInside)

@@ -91,7 +91,8 @@ typedef CGAL::Mesh_triangulation_3<Implicit_mesh_domain_3, CGAL::Default, CGAL::
 typedef CGAL::Mesh_complex_3_in_triangulation_3<Implicit_mesh_triangulation_3> Implicit_c3t3;
 
 /// \ingroup PkgVariationalImplicit3Ref
-/// A tetrahedral mesh of the inside (f < 0) of `f` within the sphere (`centre`, `radius`) by CGAL's
+/// A tetrahedral mesh of the inside (f < 0) of `f` within the sphere (`centre`, `radius`; beyond it
+/// is outside, so that where f < 0 on the sphere the boundary is closed by a piece of it) by CGAL's
 /// Mesh_3 (`Labeled_mesh_domain_3::create_implicit_mesh_domain` + `make_mesh_3`, manifold boundary),
 /// with facet criteria as `mesh_implicit_surface()` and cell criteria (`cell_size`, default the facet
 /// size; `cell_radius_edge_ratio`). The domain's initial points lie on the zero set along rays from
@@ -129,11 +130,11 @@ Implicit_c3t3 make_implicit_mesh_3(const Function& f, const std::array<double, 3
   const Point_3 c(centre[0], centre[1], centre[2]);
   double big = radius;
   for(const Point_3& q : inner) big = (std::max)(big, std::sqrt(CGAL::squared_distance(q, c)));
-  const std::atomic<bool>* cancel = options.cancel_flag();
-  const std::function<double(const Point_3&)> fn = [f, cancel](const Point_3& p) {
-    internal::throw_if_cancelled(cancel);
-    return double(CGAL::to_double(f(p)));
-  };
+  // Beyond the sphere is outside, as for Surface_mesher: Labeled_mesh_domain_3 uses its sphere for
+  // initial points and intersections only, and labels any point by f, so that a zero set that went
+  // on beyond the sphere made an unbounded domain (an infinite cylinder: 22 GB and no end).
+  const internal::Function_in_sphere<Function> in_sphere{&f, centre, radius, options.cancel_flag()};
+  const std::function<double(const Point_3&)> fn = [in_sphere](const Point_3& p) { return in_sphere.same_sign(p); };
   Base base = Base::create_implicit_mesh_domain(fn, K::Sphere_3(c, big * big),
                                                 params::relative_error_bound = 0.01 * distance / big);
 

@@ -145,10 +145,26 @@ struct Function_in_sphere
   {
     throw_if_cancelled(flag);
     const double value = double(CGAL::to_double((*f)(p)));
+    const double beyond = beyond_sphere(p);
+    return beyond > 0 ? (std::max)(value, beyond) : value;
+  }
+  // A value of the same sign, which does not evaluate f beyond the sphere: Mesh_3's domain needs
+  // signs only, and asks for them at the circumcentres of the large outer cells too, far outside
+  // the region a fitted function's far field covers, where each value is a direct sum.
+  template <class Point_3>
+  double same_sign(const Point_3& p) const
+  {
+    throw_if_cancelled(flag);
+    const double beyond = beyond_sphere(p);
+    return beyond > 0 ? beyond : double(CGAL::to_double((*f)(p)));
+  }
+  // The distance to the sphere, negative inside.
+  template <class Point_3>
+  double beyond_sphere(const Point_3& p) const
+  {
     const double dx = CGAL::to_double(p.x()) - centre[0], dy = CGAL::to_double(p.y()) - centre[1],
                  dz = CGAL::to_double(p.z()) - centre[2];
-    const double beyond = std::sqrt(dx * dx + dy * dy + dz * dz) - radius;
-    return beyond > 0 ? (std::max)(value, beyond) : value;
+    return std::sqrt(dx * dx + dy * dy + dz * dz) - radius;
   }
 };
 
