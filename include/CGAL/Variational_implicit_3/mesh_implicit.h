@@ -125,21 +125,20 @@ Implicit_c3t3 make_implicit_mesh_3(const Function& f, const std::array<double, 3
     throw Invalid_input_error("this cell size would make about " + std::to_string(long(cells)) +
                               " tetrahedra; use a larger cell size");
 
-  const std::vector<Point_3> inner = internal::points_inside<Point_3>(f, inner_points);
-
-  const Point_3 c(centre[0], centre[1], centre[2]);
-  double big = radius;
-  for(const Point_3& q : inner) big = (std::max)(big, std::sqrt(CGAL::squared_distance(q, c)));
   // Beyond the sphere is outside, as for Surface_mesher: Labeled_mesh_domain_3 uses its sphere for
   // initial points and intersections only, and labels any point by f, so that a zero set that went
-  // on beyond the sphere made an unbounded domain (an infinite cylinder: 22 GB and no end).
+  // on beyond the sphere made an unbounded domain (an infinite cylinder: 22 GB and no end). Inner
+  // points beyond it are outside too, so the domain's sphere is the given one.
   const internal::Function_in_sphere<Function> in_sphere{&f, centre, radius, options.cancel_flag()};
   const std::function<double(const Point_3&)> fn = [in_sphere](const Point_3& p) { return in_sphere.same_sign(p); };
-  Base base = Base::create_implicit_mesh_domain(fn, K::Sphere_3(c, big * big),
-                                                params::relative_error_bound = 0.01 * distance / big);
+  const std::vector<Point_3> inner = internal::points_inside<Point_3>(fn, inner_points);
+
+  const Point_3 c(centre[0], centre[1], centre[2]);
+  Base base = Base::create_implicit_mesh_domain(fn, K::Sphere_3(c, radius * radius),
+                                                params::relative_error_bound = 0.01 * distance / radius);
 
   const auto brackets = internal::seed_brackets<std::function<double(const Point_3&)>, Point_3, Vector_3>(
-      fn, inner, 2 * (big + radius), 0.01 * distance);
+      fn, inner, 4 * radius, 0.01 * distance);
   std::vector<std::pair<Point_3, Implicit_mesh_domain_3::Index>> seeds;
   const auto intersect = base.construct_intersection_object();
   for(const auto& b : brackets) {
