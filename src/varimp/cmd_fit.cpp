@@ -25,6 +25,7 @@
 #include <memory>
 #include <signal.h>
 #include <sstream>
+#include <time.h>
 #include <unistd.h>
 
 namespace {
@@ -36,12 +37,31 @@ typedef varimp::Kernel K;
 // written as usual); a second one ends the process at once. Installed whatever the signals' inherited
 // disposition: a fit started in the background by a script inherits SIGINT ignored, and a user's
 // `timeout -s INT` or job control must still reach it.
+// One request can arrive twice: `timeout` signals the process and then its process group, and so
+// does `kill -- -PGID` beside a direct kill, microseconds apart. Taken as a second request, the
+// copy ended the fit without writing anything (half of the runs under `timeout`), so a signal within
+// `same_request_ns` of the first counts as the first; a user's second Ctrl-C comes later.
 std::atomic<bool> stop_requested{false};
 volatile std::sig_atomic_t stop_signal = 0;
+std::atomic<long long> first_stop_ns{0};
+constexpr long long same_request_ns = 250000000;  // a quarter of a second
+static_assert(std::atomic<long long>::is_always_lock_free, "the signal handler needs a lock-free clock reading");
+
+long long monotonic_ns()  // clock_gettime is async-signal-safe
+{
+  timespec t;
+  ::clock_gettime(CLOCK_MONOTONIC, &t);
+  return (long long)(t.tv_sec) * 1000000000LL + t.tv_nsec;
+}
 
 extern "C" void on_stop_signal(int sig)
 {
-  if(stop_requested.load()) ::_exit(128 + sig);
+  const long long now = monotonic_ns();
+  if(stop_requested.load()) {
+    if(now - first_stop_ns.load() >= same_request_ns) ::_exit(128 + sig);
+    return;
+  }
+  first_stop_ns.store(now);
   stop_signal = sig;
   stop_requested.store(true);
 }
@@ -318,8 +338,8 @@ const varimp::Register_command reg("fit",
    "             [--dense-limit N] [--no-mesh-check] [--orientation MODE] [--quiet]\n"
    "      fit a variational implicit surface to a mesh (exit 3 with --require-convergence if not converged,\n"
    "      4 if the result encloses no volume, 130/143 after SIGINT/SIGTERM: the best function so far is\n"
-   "      written, with its report and mesh; a second signal ends it at once); every output is checked\n"
-   "      before the work starts;\n"
+   "      written, with its report and mesh; a second signal, a quarter second or more after the first,\n"
+   "      ends it at once); every output is checked before the work starts;\n"
    "      defaults: tolerance 1e-3, max-centers 50000, max-iterations 60, offset 0.01; up to dense-limit\n"
    "      (16000) centres the solve is dense, beyond it iterative (O(centres) memory); convergence is\n"
    "      confirmed on the meshed zero set, every vertex measured (--no-mesh-check: on samples only);\n"

@@ -27,7 +27,7 @@ void print_help(std::ostream& os)
         "  3    fit --require-convergence: the fit did not converge (its best model is written)\n"
         "  4    fit: the result encloses no volume (the model and report are written; the message says what to try)\n"
         "  130  fit interrupted by SIGINT, 143 by SIGTERM: the best function so far, its report and mesh are written\n"
-        "       (a second signal ends it at once)\n";
+        "       (a second signal, a quarter second or more after the first, ends it at once)\n";
 }
 
 } // namespace

@@ -280,13 +280,18 @@ TEST_F(Cli, ResultThatEnclosesNothingExitsFourWithItsReport)
 
 namespace {
 
-// Runs `varimp args` in the background, sends it `signal` after `seconds`, and returns its status.
-int run_and_signal(const std::string& dir, const std::string& args, double seconds, const char* signal)
+// Runs `varimp args` in the background, sends it `signal` after `seconds` (`times` times, `apart`
+// seconds apart), and returns its status.
+int run_and_signal(const std::string& dir, const std::string& args, double seconds, const char* signal,
+                   int times = 1, double apart = 0)
 {
   const std::string status = dir + "/status";
+  std::string kills;
+  for(int k = 0; k < times; ++k)
+    kills += (k > 0 && apart > 0 ? "sleep " + std::to_string(apart) + "; " : std::string()) + "kill -" + signal + " $pid; ";
   const std::string script = std::string(VARIMP_TOOL_PATH) + " " + args + " >'" + dir + "/stdout' 2>'" + dir +
-                             "/stderr' </dev/null & pid=$!; sleep " + std::to_string(seconds) + "; kill -" + signal +
-                             " $pid; wait $pid; echo $? >'" + status + "'";
+                             "/stderr' </dev/null & pid=$!; sleep " + std::to_string(seconds) + "; " + kills +
+                             "wait $pid; echo $? >'" + status + "'";
   if(std::system(script.c_str()) != 0) return -1;  // std::system runs it with sh
   return std::stoi(slurp(status));
 }
@@ -295,18 +300,27 @@ int run_and_signal(const std::string& dir, const std::string& args, double secon
 
 // SIGINT (or SIGTERM) stops a fit within seconds: the best function so far is written with its
 // report (outcome "interrupted", figures of the function written) and exit 130 (143); a fit
-// interrupted before its first iteration writes only its report, saying so.
+// interrupted before its first iteration writes only its report, saying so. One request delivered
+// twice at once, as `timeout` delivers it (to the process, then to its group), is one request: the
+// copy used to end the process before it wrote anything, in about half of the runs (20 ms apart
+// here, always).
 TEST_F(Cli, SignalsStopTheFitAndKeepTheBestFunction)
 {
   const std::string mesh = off("torus.off", torus(1.0, 0.2, 96, 32));
   const std::string model = dir + "/t.vif", report = dir + "/t.json";
   // At 2e-5 the fit runs for minutes; its first iterations take a fraction of a second.
   const std::string args = "fit " + mesh + " -o " + model + " --report " + report + " --tolerance 2e-5";
-  for(const auto& [signal, code] : {std::make_pair("INT", 130), std::make_pair("TERM", 143)}) {
-    SCOPED_TRACE(signal);
+  struct Case
+  {
+    const char* signal;
+    int code, times;
+    double apart;
+  };
+  for(const Case& c : {Case{"INT", 130, 1, 0}, Case{"TERM", 143, 1, 0}, Case{"TERM", 143, 2, 0}, Case{"TERM", 143, 2, 0.02}}) {
+    SCOPED_TRACE(std::string(c.signal) + " x" + std::to_string(c.times) + " " + std::to_string(c.apart) + " s apart");
     std::remove(model.c_str());
     std::remove(report.c_str());
-    EXPECT_EQ(run_and_signal(dir, args, 4, signal), code) << slurp(dir + "/stderr");
+    EXPECT_EQ(run_and_signal(dir, args, 4, c.signal, c.times, c.apart), c.code) << slurp(dir + "/stderr");
     const std::string json = slurp(report), vif = slurp(model);
     EXPECT_NE(json.find("\"outcome\": \"interrupted\""), std::string::npos) << json;
     EXPECT_NE(json.find("\"stop_reason\": \"interrupted\""), std::string::npos) << json;
