@@ -302,8 +302,8 @@ int run_and_signal(const std::string& dir, const std::string& args, double secon
 // report (outcome "interrupted", figures of the function written) and exit 130 (143); a fit
 // interrupted before its first iteration writes only its report, saying so. One request delivered
 // twice at once, as `timeout` delivers it (to the process, then to its group), is one request: the
-// copy used to end the process before it wrote anything, in about half of the runs (20 ms apart
-// here, always).
+// copy used to end the process before it wrote anything (in a third to a half of the runs, at once
+// or 20 ms apart: benchmark/README.md).
 TEST_F(Cli, SignalsStopTheFitAndKeepTheBestFunction)
 {
   const std::string mesh = off("torus.off", torus(1.0, 0.2, 96, 32));
