@@ -39,7 +39,7 @@ typedef varimp::Kernel K;
 // `timeout -s INT` or job control must still reach it.
 // One request can arrive twice: `timeout` signals the process and then its process group, and so
 // does `kill -- -PGID` beside a direct kill, microseconds apart. Taken as a second request, the
-// copy ended the fit without writing anything (half of the runs under `timeout`), so a signal within
+// copy ended the fit without writing anything (a third to a half of the runs), so a signal within
 // `same_request_ns` of the first counts as the first; a user's second Ctrl-C comes later.
 std::atomic<bool> stop_requested{false};
 volatile std::sig_atomic_t stop_signal = 0;
