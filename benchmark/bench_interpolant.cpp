@@ -294,7 +294,7 @@ void BM_IncrementalExtend(benchmark::State& state)
   state.counters["max_residual"] = residual;
   state.counters["size_after"] = double(m);
 }
-BENCHMARK(BM_IncrementalExtend)->Arg(2000)->Arg(4000)->Unit(benchmark::kMillisecond)->UseManualTime();
+BENCHMARK(BM_IncrementalExtend)->Arg(2000)->Arg(4000)->Arg(10000)->Unit(benchmark::kMillisecond)->UseManualTime();
 
 // The alternative: a fresh solve of the larger set (same constraints as BM_IncrementalExtend's).
 void BM_FreshSolveLarger(benchmark::State& state)

@@ -1,11 +1,14 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The dense solver on its own: growing the factorization batch by batch gives the answer of a
-// single solve; coincident points fall back to LU; the side conditions hold.
+// single solve; a raised cancel flag stops an extension, which the next solve finishes; coincident
+// points fall back to LU; the side conditions hold.
 #include "interpolant_test_data.h"
 
 #include <CGAL/Variational_implicit_3/internal/Interpolant/Dense_cubic_rbf_solver.h>
 
 #include <gtest/gtest.h>
+
+#include <atomic>
 
 using CGAL::Variational_implicit_3::internal::Dense_cubic_rbf_solver;
 namespace VI = CGAL::Variational_implicit_3;
@@ -44,6 +47,31 @@ TEST(DenseSolver, IncrementalBatchesGiveTheSingleSolveAnswer)
   const double wmax = varimp_test::max_abs(once.weights());
   for(std::size_t i = 0; i < c.points.size(); ++i) EXPECT_NEAR(grown.weights()[i], once.weights()[i], 1e-7 * wmax);
   for(int k = 0; k < 4; ++k) EXPECT_NEAR(grown.polynomial()[k], once.polynomial()[k], 1e-9);
+}
+
+// The factor's extension polls the cancel flag between its blocks (a stop would otherwise wait for
+// the whole extension: seconds at 10,000 constraints); the factor stays as the last finished solve
+// left it, so the next solve gives the uninterrupted answer.
+TEST(DenseSolver, ACancelledExtensionStopsAndTheNextSolveFinishesIt)
+{
+  const varimp_test::Constraints c = varimp_test::smooth_function_samples(2000, 1.0, {{0, 0, 0}}, 5);
+  Dense_cubic_rbf_solver once;
+  add(once, c, 0, c.points.size());
+  once.solve();
+
+  Dense_cubic_rbf_solver stopped;
+  std::atomic<bool> cancel(false);
+  stopped.set_cancel_flag(&cancel);
+  add(stopped, c, 0, 500);
+  stopped.solve();
+  add(stopped, c, 500, c.points.size());  // 1,500 new rows: several blocks
+  cancel = true;
+  EXPECT_THROW(stopped.solve(), VI::Interrupted_error);
+  cancel = false;
+  stopped.solve();
+  EXPECT_LT(stopped.statistics().max_residual, 1e-11);
+  const double wmax = varimp_test::max_abs(once.weights());
+  for(std::size_t i = 0; i < c.points.size(); ++i) EXPECT_NEAR(stopped.weights()[i], once.weights()[i], 1e-7 * wmax);
 }
 
 // The weights are orthogonal to linear polynomials: sum w = 0 and sum w x = 0 (what makes the

@@ -63,15 +63,17 @@ public:
     return n > dense_limit ? (std::max)(dense, Iterative_cubic_rbf_solver::bytes_for(n)) : dense;
   }
 
-  /// A flag the iterative solver polls at every iteration (a dense factorization cannot be stopped).
+  /// A flag polled at every iteration of the iterative solver and between blocks of the dense
+  /// factor's extension (the LU fallback, one call, is not stopped).
   void set_cancel_flag(const std::atomic<bool>* flag)
   {
     cancel_ = flag;
+    dense_.set_cancel_flag(flag);
     if(iterative_) iterative_->set_cancel_flag(flag);
   }
 
   /// \throws Invalid_input_error, Numerical_error as the dense solver; Interrupted_error once the
-  /// cancel flag is raised during an iterative solve.
+  /// cancel flag is raised during a solve.
   void solve()
   {
     if(!iterative_ && dense_.size() > dense_limit_) switch_to_iterative();

@@ -33,6 +33,7 @@
 
 #include <CGAL/Variational_implicit_3/exceptions.h>
 #include <CGAL/Variational_implicit_3/internal/Interpolant/cubic_kernel_sum.h>
+#include <CGAL/Variational_implicit_3/internal/cancel_flag.h>
 #include <CGAL/Variational_implicit_3/internal/parallel.h>
 
 #include <CGAL/assertions.h>
@@ -43,6 +44,7 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstddef>
@@ -200,6 +202,11 @@ public:
   /// The number of constraints added so far.
   std::size_t size() const { return h_.size(); }
 
+  /// A flag polled between blocks of the factor's extension (extension_rows rows each): once raised,
+  /// solve() throws Interrupted_error and the factor stays as the last finished solve left it. The
+  /// Cholesky of the new rows' own block, one call, is not split (a second for 5,000 new rows).
+  void set_cancel_flag(const std::atomic<bool>* flag) { cancel_ = flag; }
+
   /// Bytes the factorization of `n` constraints needs (the dense factor, plus the full system for
   /// the LU fallback's worst case is not counted).
   static double bytes_for(std::size_t n) { return 8.0 * double(n) * double(n); }
@@ -207,6 +214,7 @@ public:
   /// Solves with all constraints added so far, extending the previous factorization where it can.
   /// \throws Invalid_input_error if fewer than four constraints, or all are coplanar.
   /// \throws Numerical_error if even the LU fallback finds the system singular.
+  /// \throws Interrupted_error once the cancel flag is raised between blocks of the extension.
   void solve()
   {
     const std::size_t N = size();
@@ -390,11 +398,33 @@ private:
     });
     seconds_assembly_ += seconds_since(t_assembly);
     const auto t_factor = Clock::now();
+    // L21 = B21 L11^-T row block by row block (its rows are independent), then B22 - L21 L21^T
+    // column block by column block (a SYRK on the diagonal, a GEMM below): the same flops and
+    // kernels as whole calls, with the cancel flag polled between blocks, so that a stop does not
+    // wait for the whole extension (3,000 new rows onto 12,000 took 7 s in one call). A stop leaves
+    // factored_ as it was: the next solve() assembles the new rows again.
+    auto poll = [&] {
+      if(!is_cancelled(cancel_)) return;
+      seconds_factorization_ += seconds_since(t_factor);
+      throw Interrupted_error("interrupted");
+    };
     if(n_old > 0) {
-      auto L21 = storage_.block(n_old, 0, k, n_old);
-      storage_.topLeftCorner(n_old, n_old).transpose().triangularView<Eigen::Upper>().solveInPlace<Eigen::OnTheRight>(L21);
-      storage_.block(n_old, n_old, k, k).selfadjointView<Eigen::Lower>().rankUpdate(L21, -1.0);
+      const auto L11T = storage_.topLeftCorner(n_old, n_old).transpose().triangularView<Eigen::Upper>();
+      for(Eigen::Index r = 0; r < k; r += extension_rows) {
+        poll();
+        auto rows = storage_.block(n_old + r, 0, (std::min)(extension_rows, k - r), n_old);
+        L11T.solveInPlace<Eigen::OnTheRight>(rows);
+      }
+      const auto L21 = storage_.block(n_old, 0, k, n_old);
+      for(Eigen::Index c = 0; c < k; c += extension_rows) {
+        poll();
+        const Eigen::Index b = (std::min)(extension_rows, k - c), below = k - c - b;
+        storage_.block(n_old + c, n_old + c, b, b).selfadjointView<Eigen::Lower>().rankUpdate(L21.middleRows(c, b), -1.0);
+        if(below > 0)  // columns [0, n_old) are read, columns [n_old + c, n_old + c + b) written
+          storage_.block(n_old + c + b, n_old + c, below, b).noalias() -= L21.middleRows(c + b, below) * L21.middleRows(c, b).transpose();
+      }
     }
+    poll();
     // The in-place blocked Cholesky that Eigen::LLT calls (LAPACKE dpotrf when EIGEN_USE_LAPACKE is
     // defined), without LLT's extra pass for the matrix's L1 norm: that pass reads rows of a
     // column-major matrix (strided) and costs a sizeable fraction of POTRF at large N.
@@ -504,6 +534,8 @@ private:
   Eigen::MatrixXd storage_;
   std::size_t capacity_hint_ = 0;
   std::size_t factored_ = 0;
+  static constexpr Eigen::Index extension_rows = 512;
+  const std::atomic<bool>* cancel_ = nullptr;
   bool use_lu_ = false;
   Eigen::PartialPivLU<Eigen::MatrixXd> lu_;
   std::size_t lu_size_ = 0;
