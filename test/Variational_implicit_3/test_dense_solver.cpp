@@ -26,14 +26,29 @@ void add(Dense_cubic_rbf_solver& s, const varimp_test::Constraints& c, std::size
   s.add_constraints(p, h);
 }
 
+// One solve of all of `c`'s constraints: the answer a factor grown in steps must give.
+Dense_cubic_rbf_solver solved_at_once(const varimp_test::Constraints& c)
+{
+  Dense_cubic_rbf_solver s;
+  add(s, c, 0, c.points.size());
+  s.solve();
+  return s;
+}
+
+// `s` has `reference`'s weights, to 1e-7 of their largest.
+void expect_same_weights(const Dense_cubic_rbf_solver& s, const Dense_cubic_rbf_solver& reference)
+{
+  const double wmax = varimp_test::max_abs(reference.weights());
+  ASSERT_EQ(s.weights().size(), reference.weights().size());
+  for(std::size_t i = 0; i < s.weights().size(); ++i) EXPECT_NEAR(s.weights()[i], reference.weights()[i], 1e-7 * wmax);
+}
+
 } // namespace
 
 TEST(DenseSolver, IncrementalBatchesGiveTheSingleSolveAnswer)
 {
   const varimp_test::Constraints c = varimp_test::smooth_function_samples(1500, 1.0, {{0, 0, 0}}, 9);
-  Dense_cubic_rbf_solver once;
-  add(once, c, 0, c.points.size());
-  once.solve();
+  const Dense_cubic_rbf_solver once = solved_at_once(c);
 
   Dense_cubic_rbf_solver grown;
   const std::size_t cuts[] = {0, 100, 130, 600, 601, 1500};
@@ -44,8 +59,7 @@ TEST(DenseSolver, IncrementalBatchesGiveTheSingleSolveAnswer)
     EXPECT_LT(grown.statistics().max_residual, 1e-11);
     EXPECT_FALSE(grown.statistics().lu_fallback);
   }
-  const double wmax = varimp_test::max_abs(once.weights());
-  for(std::size_t i = 0; i < c.points.size(); ++i) EXPECT_NEAR(grown.weights()[i], once.weights()[i], 1e-7 * wmax);
+  expect_same_weights(grown, once);
   for(int k = 0; k < 4; ++k) EXPECT_NEAR(grown.polynomial()[k], once.polynomial()[k], 1e-9);
 }
 
@@ -55,9 +69,6 @@ TEST(DenseSolver, IncrementalBatchesGiveTheSingleSolveAnswer)
 TEST(DenseSolver, ACancelledExtensionStopsAndTheNextSolveFinishesIt)
 {
   const varimp_test::Constraints c = varimp_test::smooth_function_samples(2000, 1.0, {{0, 0, 0}}, 5);
-  Dense_cubic_rbf_solver once;
-  add(once, c, 0, c.points.size());
-  once.solve();
 
   Dense_cubic_rbf_solver stopped;
   std::atomic<bool> cancel(false);
@@ -70,8 +81,7 @@ TEST(DenseSolver, ACancelledExtensionStopsAndTheNextSolveFinishesIt)
   cancel = false;
   stopped.solve();
   EXPECT_LT(stopped.statistics().max_residual, 1e-11);
-  const double wmax = varimp_test::max_abs(once.weights());
-  for(std::size_t i = 0; i < c.points.size(); ++i) EXPECT_NEAR(stopped.weights()[i], once.weights()[i], 1e-7 * wmax);
+  expect_same_weights(stopped, solved_at_once(c));
 }
 
 // The weights are orthogonal to linear polynomials: sum w = 0 and sum w x = 0 (what makes the

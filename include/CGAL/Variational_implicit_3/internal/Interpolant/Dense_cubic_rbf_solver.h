@@ -403,28 +403,23 @@ private:
     // kernels as whole calls, with the cancel flag polled between blocks, so that a stop does not
     // wait for the whole extension (3,000 new rows onto 12,000 took 7 s in one call). A stop leaves
     // factored_ as it was: the next solve() assembles the new rows again.
-    auto poll = [&] {
-      if(!is_cancelled(cancel_)) return;
-      seconds_factorization_ += seconds_since(t_factor);
-      throw Interrupted_error("interrupted");
-    };
     if(n_old > 0) {
       const auto L11T = storage_.topLeftCorner(n_old, n_old).transpose().triangularView<Eigen::Upper>();
       for(Eigen::Index r = 0; r < k; r += extension_rows) {
-        poll();
+        throw_if_cancelled(cancel_);
         auto rows = storage_.block(n_old + r, 0, (std::min)(extension_rows, k - r), n_old);
         L11T.solveInPlace<Eigen::OnTheRight>(rows);
       }
       const auto L21 = storage_.block(n_old, 0, k, n_old);
       for(Eigen::Index c = 0; c < k; c += extension_rows) {
-        poll();
+        throw_if_cancelled(cancel_);
         const Eigen::Index b = (std::min)(extension_rows, k - c), below = k - c - b;
         storage_.block(n_old + c, n_old + c, b, b).selfadjointView<Eigen::Lower>().rankUpdate(L21.middleRows(c, b), -1.0);
         if(below > 0)  // columns [0, n_old) are read, columns [n_old + c, n_old + c + b) written
           storage_.block(n_old + c + b, n_old + c, below, b).noalias() -= L21.middleRows(c + b, below) * L21.middleRows(c, b).transpose();
       }
     }
-    poll();
+    throw_if_cancelled(cancel_);
     // The in-place blocked Cholesky that Eigen::LLT calls (LAPACKE dpotrf when EIGEN_USE_LAPACKE is
     // defined), without LLT's extra pass for the matrix's L1 norm: that pass reads rows of a
     // column-major matrix (strided) and costs a sizeable fraction of POTRF at large N.
