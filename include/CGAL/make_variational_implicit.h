@@ -37,11 +37,12 @@ struct Is_mesh_oracle<Mesh_oracle_3<M, G>> : std::true_type {};
 // do by default, so that a converged fit is judged on the mesh a user extracts (and `varimp fit
 // --mesh` can reuse it): the far field from the first call, at a 25th of the facet distance.
 inline void mesh_zero_set_for_check(const Cubic_rbf_model& model, std::vector<std::array<double, 3>>& points,
-                                    std::vector<std::array<std::size_t, 3>>& triangles, const std::atomic<bool>* cancel)
+                                    std::vector<std::array<std::size_t, 3>>& triangles, const std::atomic<bool>* cancel,
+                                    double max_facets)
 {
   typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
   typedef CGAL::Surface_mesh<K::Point_3> Mesh;
-  const Surface_meshing_options options = Surface_meshing_options().cancel_flag(cancel);
+  const Surface_meshing_options options = Surface_meshing_options().cancel_flag(cancel).max_facets(max_facets);
   const Variational_implicit_function_3<K> f = meshing_function<K>(model, options);
   Mesh mesh;
   mesh_implicit_surface(f, mesh, options);
@@ -86,7 +87,10 @@ inline void mesh_zero_set_for_check(const Cubic_rbf_model& model, std::vector<st
 /// \param oracle the surface to follow (distances and inside/outside)
 /// \param options tolerance, caps, offset, seed, threads, callbacks
 /// \param report if not null, receives per-iteration figures and the outcome.
-/// \throws Variational_implicit_3::Invalid_input_error for options out of range.
+/// \throws Variational_implicit_3::Invalid_input_error for options out of range, and for an input
+///         doubles cannot resolve at the tolerance (the meshes and the oracle work in the input's
+///         coordinates): so far from the origin for its size that doubles there are more than 1e-4
+///         of the tolerance apart, or so small that the tolerance is below 1e-50.
 /// \throws Variational_implicit_3::Resource_error if `options.max_centers()` would need more memory
 ///         than the machine has (the message gives the estimate).
 /// \throws Variational_implicit_3::Interrupted_error if `options.cancel_flag()` is raised before the
@@ -117,7 +121,8 @@ make_variational_implicit(const Variational_implicit_3::Mesh_oracle_3<TriangleMe
 /// \param report if not null, receives per-iteration figures and the outcome
 /// \param np optional named parameters: `vertex_point_map` (default `get(CGAL::vertex_point, mesh)`)
 /// \throws Variational_implicit_3::Invalid_input_error for a mesh without usable faces,
-///         non-finite coordinates or a flat mesh, and for options out of range.
+///         non-finite coordinates, a flat mesh or one too small or too far from the origin for
+///         doubles (see `clean_triangle_soup()` and the oracle overload), and for options out of range.
 /// \throws Variational_implicit_3::Resource_error, Variational_implicit_3::Interrupted_error see the
 ///         oracle overload.
 template <class FaceGraph, class NamedParameters = CGAL::parameters::Default_named_parameters,

@@ -6,6 +6,7 @@
 #include "mesh_output.h"
 #include "oracle_flags.h"
 #include "output_file.h"
+#include "progress_bar.h"
 #include "render_model.h"
 
 #include <CGAL/Variational_implicit_3/IO.h>
@@ -176,29 +177,14 @@ int run(const std::vector<std::string>& args)
   install_stop_handlers();
   o.cancel_flag(&stop_requested);
 
-  const bool quiet = a.has("--quiet"), bar = !quiet && ::isatty(2);
-  // The bar: the last iteration's figures, then the phase running now (a mesh check takes seconds);
-  // between an iteration's end and the next phase (or the end of the fit) no phase is shown.
-  std::string figures = "  starting", doing = "solve";
-  auto draw = [&] {
-    const std::string shown = doing.empty() ? "" : "  [" + doing + "]";
-    std::fprintf(stderr, "\r%s%s%-20s", figures.c_str(), shown.c_str(), "");
-    std::fflush(stderr);
-  };
-  if(bar)
-    o.phase_callback([&](const char* phase) {
-      doing = phase;
-      draw();
-    });
+  const bool quiet = a.has("--quiet");
+  varimp::Progress_bar progress(!quiet && ::isatty(2));
+  o.phase_callback([&](const char* phase) { progress.phase(phase); });
   o.callback([&](const VI::Fitting_iteration& it) {
-    if(bar) {
-      char line[160];
-      std::snprintf(line, sizeof line, "  iteration %3zu  centres %6zu  max error %.2e (target %.1e)  sign errors %zu  %.1f s",
-                    it.iteration, it.centers, it.max_error, o.tolerance(), it.sign_errors, it.seconds);
-      figures = line;
-      doing.clear();  // the converging iteration is told too: "select" would not be true of it
-      draw();
-    }
+    char line[160];
+    std::snprintf(line, sizeof line, "  iteration %3zu  centres %6zu  max error %.2e (target %.1e)  sign errors %zu  %.1f s",
+                  it.iteration, it.centers, it.max_error, o.tolerance(), it.sign_errors, it.seconds);
+    progress.iteration(line);  // the converging iteration is told too: no phase follows it
     return true;
   });
 
@@ -208,12 +194,15 @@ int run(const std::vector<std::string>& args)
 
   const VI::Triangle_soup<K> soup = VI::read_triangle_soup<K>(a.positional()[0]);
   VI::internal::check_fitting_options(o, soup.triangles.size());  // before the oracle takes the memory
+  progress.phase("oracle");
   const auto t_oracle = std::chrono::steady_clock::now();
   const VI::Mesh_oracle_3<VI::Triangle_soup<K>, K> oracle(soup, o.oracle_options());
   const double oracle_build = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_oracle).count();
   if(!quiet) {
-    std::cerr << a.positional()[0] << ": " << oracle.facts().summary() << "\n";
-    varimp::print_orientation(std::cerr, oracle.parts());
+    std::ostringstream facts;
+    facts << a.positional()[0] << ": " << oracle.facts().summary() << "\n";
+    varimp::print_orientation(facts, oracle.parts());
+    progress.print(facts.str());
   }
 
   VI::Fitting_report report;
@@ -221,7 +210,7 @@ int run(const std::vector<std::string>& args)
   try {
     fitted = std::make_unique<CGAL::Variational_implicit_function_3<K>>(CGAL::make_variational_implicit(oracle, o, &report));
   } catch(const VI::Interrupted_error&) {  // no iteration finished: nothing but the report to write
-    if(bar) std::fputc('\n', stderr);
+    progress.finish();
     report.seconds_oracle += oracle_build;
     const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if(a.has("--report")) write_report(a.text("--report"), report, "interrupted", nullptr, total);
@@ -231,7 +220,7 @@ int run(const std::vector<std::string>& args)
   }
   const CGAL::Variational_implicit_function_3<K>& f = *fitted;
   report.seconds_oracle += oracle_build;
-  if(bar) std::fputc('\n', stderr);
+  progress.finish();
   if(!quiet)
     for(const std::string& w : report.warnings) std::cerr << "warning: " << w << "\n";
   varimp::write_atomically(a.text("-o"), [&](const std::string& tmp) { VI::write_VIF(tmp, f); });
@@ -344,7 +333,9 @@ const varimp::Register_command reg("fit",
    "      (16000) centres the solve is dense, beyond it iterative (O(centres) memory); convergence is\n"
    "      confirmed on the meshed zero set, every vertex measured (--no-mesh-check: on samples only);\n"
    "      --mesh writes that mesh (or meshes again with the given criteria) and reports how far its\n"
-   "      farthest vertex lies from the input, caps over holes included (report: \"mesh\".\"max_distance\")\n" +
+   "      farthest vertex lies from the input, caps over holes included (report: \"mesh\".\"max_distance\");\n"
+   "      on a terminal a progress line shows the last iteration and the phase running, with its seconds\n"
+   "      (--quiet: none, and no summary)\n" +
    std::string(varimp::orientation_help()),
    run});
 

@@ -649,6 +649,38 @@ TEST(FittingBadInput, OptionsOutOfRange)
   EXPECT_NO_THROW(VI::internal::check_fitting_options(VI::Fitting_options(), std::size_t(memory / 7200)));
 }
 
+// Where a mesh lies far from the origin for its size, doubles cannot place the meshers' points at
+// the tolerance (a copy of spot 1e10 away stopped with a Surface_mesher assertion), nor where it is
+// tiny: refused before any work, with what to do; nearer, or larger, the same shape is accepted.
+TEST(FittingBadInput, InputTooFarFromTheOriginOrTooSmallForDoubles)
+{
+  const Soup far = sphere(1.0, 8, Kernel::Point_3(1e12, 0, 0));
+  VI::Fitting_report r;
+  try {
+    fit(far, VI::Fitting_options(), r);
+    FAIL() << "a unit sphere 1e12 from the origin was fitted";
+  } catch(const VI::Invalid_input_error& e) {
+    EXPECT_NE(std::string(e.what()).find("translate the mesh nearer the origin"), std::string::npos) << e.what();
+  }
+  EXPECT_TRUE(r.iterations.empty());
+  // 1e6 away, doubles are 1.2e-10 apart against a tolerance of 3.5e-3 (the diagonal is 3.46); a
+  // looser tolerance moves the bound out (1e-4 of 0.35 is 3.5e-5: doubles 1.5e-5 apart at 1e11 pass).
+  EXPECT_NO_THROW(VI::internal::check_input_precision(Oracle(sphere(1.0, 8, Kernel::Point_3(1e6, 0, 0))), VI::Fitting_options()));
+  EXPECT_NO_THROW(VI::internal::check_input_precision(Oracle(sphere(1.0, 8, Kernel::Point_3(1e11, 0, 0))),
+                                                      VI::Fitting_options().tolerance(0.1)));
+  EXPECT_THROW(VI::internal::check_input_precision(Oracle(sphere(1.0, 8, Kernel::Point_3(1e11, 0, 0))), VI::Fitting_options()),
+               VI::Invalid_input_error);
+  // Tiny: the meshers' predicates would underflow at the tolerance (a tetrahedron 1e-160 across
+  // crashed in GMP); a sphere of radius 1e-45 (tolerance 3.5e-48) passes.
+  try {
+    fit(sphere(1e-60, 8), VI::Fitting_options(), r);
+    FAIL() << "a sphere 1e-60 across was fitted";
+  } catch(const VI::Invalid_input_error& e) {
+    EXPECT_NE(std::string(e.what()).find("rescale the mesh"), std::string::npos) << e.what();
+  }
+  EXPECT_NO_THROW(VI::internal::check_input_precision(Oracle(sphere(1e-45, 8)), VI::Fitting_options()));
+}
+
 // A real scanned mesh: spot (CC0), closed, genus 0.
 TEST(FittingRealMesh, SpotConvergesAndKeepsItsTopology)
 {

@@ -695,6 +695,19 @@ TEST(BadInput, SoupsRaiseInvalidInput)
   nan[3] = Point(0, HUGE_VAL, 1);
   EXPECT_THROW(Oracle(nan, tet), VI::Invalid_input_error);
   EXPECT_NO_THROW(Oracle(pts, tet));
+  // Too small for doubles: the oracle's diagonal would underflow (a fit of 1e-200 threw std::length_error).
+  auto scaled = [&](double k) {
+    std::vector<Point> q;
+    for(const Point& p : pts) q.push_back(Point(k * p.x(), k * p.y(), k * p.z()));
+    return q;
+  };
+  try {
+    Oracle o(scaled(1e-120), tet);
+    ADD_FAILURE() << "a tetrahedron 1e-120 across was accepted";
+  } catch(const VI::Invalid_input_error& e) {
+    EXPECT_NE(std::string(e.what()).find("rescale the mesh"), std::string::npos) << e.what();
+  }
+  EXPECT_NO_THROW(Oracle(scaled(1e-60), tet));
   try { Oracle o(flat, std::vector<Tri>{{0, 1, 2}, {1, 3, 2}}); } catch(const VI::Invalid_input_error& e) {
     EXPECT_NE(std::string(e.what()).find("flat"), std::string::npos);
   }

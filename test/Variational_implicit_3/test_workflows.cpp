@@ -19,6 +19,7 @@
 #include <cmath>
 #include <memory>
 #include <sstream>
+#include <string>
 #include <vector>
 
 using namespace varimp_test;
@@ -240,6 +241,39 @@ TEST(SurfaceMesher, SameFunctionSameMeshWhateverTheHeapHeld)
   const std::string second = mesh_text();
   EXPECT_GT(first.size(), 10000u);
   EXPECT_TRUE(first == second) << "two meshes of one function differ (" << first.size() << " vs " << second.size() << " bytes)";
+}
+
+// A zero set more detailed than its bounding sphere suggests passes the estimate of max_facets() but
+// stops once the mesh outgrows it, leaving the output as it was; with room, the same mesh comes out.
+TEST(SurfaceMesher, StopsOnceTheMeshOutgrowsItsBound)
+{
+  struct Bumpy
+  {
+    double operator()(const Point& p) const
+    {
+      const double r = std::sqrt(p.x() * p.x() + p.y() * p.y() + p.z() * p.z());
+      return r - 1 - 0.15 * std::sin(7 * p.x()) * std::sin(6 * p.y()) * std::sin(5 * p.z());
+    }
+  };
+  const auto f = VI::make_bounded_implicit(Bumpy{}, Sphere(Point(0, 0, 0), 1.3 * 1.3), {Point(0, 0, 0)});
+  const VI::Surface_meshing_options o = VI::Surface_meshing_options().facet_size(0.1).facet_distance(1e-3);
+  Mesh full;
+  VI::mesh_implicit_surface(f, full, o);
+  const double facets = double(full.number_of_faces());
+  // The estimate for a sphere of radius 1.3 at facet size 0.1: about 5,300 facets.
+  ASSERT_GT(facets, 2 * 6000.0);
+
+  Mesh kept = full;
+  try {
+    VI::mesh_implicit_surface(f, kept, VI::Surface_meshing_options(o).max_facets(facets / 2));
+    ADD_FAILURE() << "a mesh of " << facets << " facets was made under a bound of half as many";
+  } catch(const VI::Invalid_input_error& e) {
+    EXPECT_NE(std::string(e.what()).find("grew beyond"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(kept.number_of_faces(), full.number_of_faces());
+  Mesh again;
+  VI::mesh_implicit_surface(f, again, VI::Surface_meshing_options(o).max_facets(2 * facets));
+  EXPECT_EQ(again.number_of_faces(), full.number_of_faces());
 }
 
 // The zero set inside the given sphere only, closed by the sphere where f < 0 on it, with both

@@ -108,7 +108,7 @@ struct Fitting_report
   /// tolerance or the offset. `max_error` is then infinite (no distance bounds the input's from an
   /// empty zero set).
   bool encloses_volume = true;
-  std::string stop_reason;                   ///< "converged", "max_centers", "max_iterations", "time_budget", "callback", "no_admissible_constraints", "mesh_check_limit", "mesh_check_failed" (the mesher found no surface), "topology_differs" (the checked mesh is within the tolerance but its topology is not the input's, and nothing was found to add where it differs), "interrupted" (`Fitting_options::cancel_flag()`), "stalled" (no 10% gain in 6 iterations, above 3x the tolerance while the centres doubled, or with the largest error at one spot)
+  std::string stop_reason;                   ///< "converged", "max_centers", "max_iterations", "time_budget", "callback", "no_admissible_constraints", "mesh_check_limit", "mesh_check_failed" (the mesher found no surface, or its mesh grew beyond the check's bound), "topology_differs" (the checked mesh is within the tolerance but its topology is not the input's, and nothing was found to add where it differs), "interrupted" (`Fitting_options::cancel_flag()`), "stalled" (no 10% gain in 6 iterations, above 3x the tolerance while the centres doubled, or with the largest error at one spot)
   std::vector<Fitting_error_location> worst;  ///< the result's largest errors (up to 10, apart), worst first
   std::size_t dropped_offsets = 0;           ///< off-surface constraints dropped (could not be placed even after shrinking)
   std::size_t inner_triangles = 0;           ///< input triangles with the inside on both sides (sheets within a self-intersecting or overlapping input), not followed

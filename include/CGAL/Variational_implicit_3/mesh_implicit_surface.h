@@ -67,7 +67,9 @@ public:
   Surface_meshing_options& facet_size(double s) { size_ = s; return *this; }
   /// Upper bound on the distance between a facet's circumcentre and the surface.
   Surface_meshing_options& facet_distance(double d) { distance_ = d; return *this; }
-  /// Refuse criteria whose estimated facet count exceeds this (default 20 million).
+  /// Refuse criteria whose estimated facet count exceeds this (default 20 million), and stop
+  /// Surface_mesher once its mesh has more facets than this: a zero set larger or more detailed than
+  /// its bounding sphere suggests would otherwise be refined without an end in sight.
   Surface_meshing_options& max_facets(double n) { max_facets_ = n; return *this; }
 
   double angle() const { return angle_; }            ///< see the setter
@@ -166,6 +168,32 @@ struct Function_in_sphere
                  dz = CGAL::to_double(p.z()) - centre[2];
     return std::sqrt(dx * dx + dy * dy + dz * dz) - radius;
   }
+};
+
+// Surface_mesher's default criteria with a cap on the mesh's size: the refinement asks them about
+// every facet it considers, so a mesh that has grown beyond `max_facets` stops there (Surface_mesher
+// has no hook of its own).
+template <class C2t3>
+class Size_capped_criteria_3 : public CGAL::Surface_mesh_default_criteria_3<typename C2t3::Triangulation>
+{
+  typedef CGAL::Surface_mesh_default_criteria_3<typename C2t3::Triangulation> Base;
+
+public:
+  Size_capped_criteria_3(double angle, double size, double distance, const C2t3& c2t3, double max_facets)
+    : Base(angle, size, distance), c2t3_(&c2t3), max_facets_(max_facets)
+  {}
+  bool is_bad(const typename Base::Facet& f, typename Base::Quality& q) const
+  {
+    if(double(c2t3_->number_of_facets()) > max_facets_)
+      throw Invalid_input_error("the mesh grew beyond " + std::to_string(long(max_facets_)) +
+                                " facets: the zero set is larger or more detailed than these criteria suggest; "
+                                "use a larger facet size or distance");
+    return Base::is_bad(f, q);
+  }
+
+private:
+  const C2t3* c2t3_;
+  double max_facets_;
 };
 
 // The given inner points where f < 0 indeed (the meshers' seeds); refuses if there is none.
@@ -267,9 +295,9 @@ std::vector<std::pair<Point_3, Point_3>> seed_brackets(const Function& f, const 
 /// \tparam Function callable with `Point_3` of `Surface_mesh_default_triangulation_3`'s traits
 ///         (Epick), returning a number; negative inside
 /// \tparam TriangleMesh a model of `MutableFaceGraph` (e.g. `Surface_mesh`)
-/// \throws Invalid_input_error if no inner point has f < 0, the radius is not positive, or the
+/// \throws Invalid_input_error if no inner point has f < 0, the radius is not positive, the
 ///         criteria would make more than `options.max_facets()` facets (they would not terminate
-///         in reasonable time)
+///         in reasonable time), or the mesh grows beyond that many (`out` untouched)
 /// \throws Interrupted_error once `options.cancel_flag()` is raised (`out` untouched)
 template <class Function, class TriangleMesh>
 void mesh_implicit_surface(const Function& user_function, const std::array<double, 3>& centre, double radius,
@@ -308,7 +336,7 @@ void mesh_implicit_surface(const Function& user_function, const std::array<doubl
     }
     tr.insert(on_surface.begin(), on_surface.end());
   }
-  CGAL::Surface_mesh_default_criteria_3<Tr> criteria(options.angle(), size, distance);
+  const internal::Size_capped_criteria_3<C2t3> criteria(options.angle(), size, distance, c2t3, options.max_facets());
   CGAL::make_surface_mesh(c2t3, surface, criteria, CGAL::Manifold_tag(), 0);
   if(c2t3.number_of_facets() == 0) throw Invalid_input_error("the mesher found no surface (empty zero set?)");
 

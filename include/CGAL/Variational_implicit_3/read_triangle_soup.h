@@ -14,6 +14,7 @@
 #include <CGAL/Variational_implicit_3/internal/Reading/read_OFF_soup.h>
 #include <CGAL/Variational_implicit_3/internal/Reading/read_PLY_soup.h>
 
+#include <CGAL/Bbox_3.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/IO/polygon_soup_io.h>
 #include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
@@ -198,6 +199,12 @@ void triangulate_polygon(const std::vector<std::size_t>& poly, const std::vector
 /// mesh comes near it (1e30 m is a thousand times the observable universe).
 constexpr double max_coordinate_magnitude = 1e30;
 
+/// The smallest bounding-box diagonal a mesh may have: below it the oracle's diagonal, a square
+/// root of squares, would underflow (a tetrahedron 1e-200 across got a diagonal of 0, and a fit of
+/// it threw std::length_error). Fits need more (`make_variational_implicit()` refuses a tolerance
+/// below 1e-50 in the input's units); the oracle's winding numbers stay finite down to 1e-40.
+constexpr double min_mesh_size = 1e-100;
+
 /// Cleaning plus the connectivity analysis, shared by the public reader and the oracle.
 template <class Gt, class PointRange, class PolygonRange>
 Triangle_soup<Gt> clean_soup(const PointRange& in_points, const PolygonRange& in_polygons, Soup_topology* topology)
@@ -273,6 +280,18 @@ Triangle_soup<Gt> clean_soup(const PointRange& in_points, const PolygonRange& in
   }
   if(tris.empty())
     throw Invalid_input_error("all " + std::to_string(F.input_polygons) + " faces of the mesh are degenerate");
+  {
+    CGAL::Bbox_3 box;
+    for(const auto& t : tris)
+      for(std::size_t v : t) box += pts[v].bbox();
+    const double diagonal = std::hypot(box.xmax() - box.xmin(), std::hypot(box.ymax() - box.ymin(), box.zmax() - box.zmin()));
+    if(!(diagonal >= min_mesh_size)) {
+      std::ostringstream s;
+      s << "the mesh is only " << diagonal << " across, below " << min_mesh_size
+        << " (the oracle's computations would underflow): rescale the mesh";
+      throw Invalid_input_error(s.str());
+    }
+  }
 
   // keep referenced points only
   std::vector<std::size_t> remap(np, std::size_t(-1));
@@ -328,7 +347,7 @@ Triangle_soup<Gt> clean_soup(const PointRange& in_points, const PolygonRange& in
 /// \param polygons a range of ranges of indices into `points`
 /// \throws Invalid_input_error if there are no faces, a face references a missing vertex, a referenced
 ///         vertex has a non-finite coordinate or one beyond 1e30 in
-///         magnitude, or every face is degenerate.
+///         magnitude, every face is degenerate, or the mesh is less than 1e-100 across.
 template <class Gt = CGAL::Exact_predicates_inexact_constructions_kernel, class PointRange, class PolygonRange>
 Triangle_soup<Gt> clean_triangle_soup(const PointRange& points, const PolygonRange& polygons)
 {

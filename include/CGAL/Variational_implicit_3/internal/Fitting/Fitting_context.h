@@ -32,10 +32,11 @@ namespace Variational_implicit_3 {
 namespace internal {
 
 /// Meshes a model's zero set for the fit's mesh check: vertices (user coordinates) and triangles;
-/// throws Interrupted_error once the cancel flag (if any) is raised.
-/// make_variational_implicit() passes Surface_mesher here; the loop itself stays free of meshers.
+/// throws Interrupted_error once the cancel flag (if any) is raised, and an Error if the mesh would
+/// have more than `max_facets` facets. make_variational_implicit() passes Surface_mesher here; the
+/// loop itself stays free of meshers.
 typedef std::function<void(const Cubic_rbf_model&, std::vector<std::array<double, 3>>&,
-                           std::vector<std::array<std::size_t, 3>>&, const std::atomic<bool>* cancel)>
+                           std::vector<std::array<std::size_t, 3>>&, const std::atomic<bool>* cancel, double max_facets)>
     Zero_set_mesher;
 
 /// The function being fitted, evaluated from the solver's current weights (normalized units).

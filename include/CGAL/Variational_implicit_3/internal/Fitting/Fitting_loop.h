@@ -365,6 +365,7 @@ Cubic_rbf_model fit_cubic_rbf(const Oracle& oracle, const Fitting_options& optio
                               Zero_set_mesher mesher = Zero_set_mesher())
 {
   check_fitting_options(options, oracle.triangles().size());
+  check_input_precision(oracle, options);
   Fitting_loop<Oracle> loop(oracle, options, report, std::move(mesher));
   return loop.run();
 }

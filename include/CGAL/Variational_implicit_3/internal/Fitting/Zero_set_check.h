@@ -60,7 +60,7 @@ public:
     closest_.clear();
     const auto t_mesh = Clock::now();
     try {
-      mesher_(model, points_, triangles_, c_.options.cancel_flag());
+      mesher_(model, points_, triangles_, c_.options.cancel_flag(), max_facets(model));
     } catch(const Interrupted_error&) {
       report.seconds_mesh_check += Context::seconds_since(t_mesh);
       throw;
@@ -158,6 +158,22 @@ public:
   }
 
 private:
+  // A bound on a checked mesh's size, so that a zero set Surface_mesher cannot finish (the bowl of
+  // benchmark/README.md ran for 927 s) ends the fit as "mesh_check_failed" instead of running on.
+  // At facet distance d, Surface_mesher makes about area / (3.2 r d) facets where the surface's
+  // radius of curvature is r: the shared meshes' checks took 13-26 facets per area / d, a surface of
+  // nothing but needles a tolerance thick about 300: 1,000 leaves room for both, and stops a runaway
+  // at a few million facets (Surface_mesher holds about 1.4 KB a facet: `varimp mesh` of a fitted
+  // cheburashka peaked at 175 MB for 79,000 facets and 254 MB for 137,000). The facet size (1/50 of
+  // the sphere's diameter) keeps the count from falling further as d grows (about 5,000 facets per
+  // unit area), so the bound stops falling at d = 0.01 (100,000 per unit area): an unconverged
+  // fit's checks mesh at a quarter of its error.
+  double max_facets(const Cubic_rbf_model& model) const
+  {
+    const double d = 0.25 * model.tolerance;  // the check's facet distance (default_facet_distance()), normalized
+    return 1000 * c_.sampler->total_area() / (std::max)(1e-9, (std::min)(d, 0.01));
+  }
+
   // A handle's or a bridge's normals lie across the input's, and a bubble along a sheet has them
   // reversed. The vertices whose normal (f's gradient) is more than 60 degrees from the input's
   // normal at their closest point (returned) are probed an eighth, a quarter and half a tolerance
