@@ -4,6 +4,7 @@
 #include "shapes.h"
 
 #include <CGAL/Surface_mesh.h>
+#include <CGAL/exceptions.h>
 #include <CGAL/Variational_implicit_3/mesh_implicit_surface.h>
 #include <CGAL/make_variational_implicit.h>
 #include <CGAL/Polygon_mesh_processing/connected_components.h>
@@ -647,6 +648,39 @@ TEST(FittingBadInput, OptionsOutOfRange)
     EXPECT_NE(std::string(e.what()).find("simplify the mesh"), std::string::npos) << e.what();
   }
   EXPECT_NO_THROW(VI::internal::check_fitting_options(VI::Fitting_options(), std::size_t(memory / 7200)));
+}
+
+// A CGAL assertion inside the check's mesher (Surface_mesher raised one on a mesh far from the
+// origin, and the fit ended with neither model nor report) ends the fit with its best function and
+// says why, once.
+TEST(Fitting, MesherFailureEndsTheFitWithItsBestFunction)
+{
+  const Oracle oracle(sphere(1.0, 16));
+  VI::Fitting_report r;
+  std::size_t calls = 0;
+  const VI::internal::Zero_set_mesher failing = [&](const VI::Cubic_rbf_model&, std::vector<std::array<double, 3>>&,
+                                                    std::vector<std::array<std::size_t, 3>>&, const std::atomic<bool>*, double) {
+    ++calls;
+    throw CGAL::Assertion_exception("Surface_mesher", "false", "Surface_mesher.h", 401,
+                                    "A facet is not in conflict with its refinement point!");
+  };
+  const VI::Cubic_rbf_model m = VI::internal::fit_cubic_rbf(oracle, VI::Fitting_options(), r, failing);
+  EXPECT_GE(calls, 2u);  // the loop's check, then the final one of the function kept
+  EXPECT_EQ(r.stop_reason, "mesh_check_failed");
+  EXPECT_FALSE(r.converged);
+  EXPECT_TRUE(r.encloses_volume);
+  EXPECT_GT(m.size(), 0u);
+  EXPECT_FALSE(m.inner_points.empty());
+  EXPECT_TRUE(std::isfinite(r.max_error));
+  EXPECT_LT(r.max_error, 0.01);
+  std::size_t said = 0;
+  for(const std::string& w : r.warnings)
+    if(w.find("a mesh check failed") != std::string::npos) {
+      ++said;
+      EXPECT_NE(w.find("A facet is not in conflict"), std::string::npos) << w;
+      EXPECT_EQ(w.find('\n'), std::string::npos) << w;
+    }
+  EXPECT_EQ(said, 1u);
 }
 
 // Where a mesh lies far from the origin for its size, doubles cannot place the meshers' points at

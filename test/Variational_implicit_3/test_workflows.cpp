@@ -267,7 +267,7 @@ TEST(SurfaceMesher, StopsOnceTheMeshOutgrowsItsBound)
   try {
     VI::mesh_implicit_surface(f, kept, VI::Surface_meshing_options(o).max_facets(facets / 2));
     ADD_FAILURE() << "a mesh of " << facets << " facets was made under a bound of half as many";
-  } catch(const VI::Invalid_input_error& e) {
+  } catch(const VI::Resource_error& e) {
     EXPECT_NE(std::string(e.what()).find("grew beyond"), std::string::npos) << e.what();
   }
   EXPECT_EQ(kept.number_of_faces(), full.number_of_faces());

@@ -185,7 +185,7 @@ public:
   bool is_bad(const typename Base::Facet& f, typename Base::Quality& q) const
   {
     if(double(c2t3_->number_of_facets()) > max_facets_)
-      throw Invalid_input_error("the mesh grew beyond " + std::to_string(long(max_facets_)) +
+      throw Resource_error("the mesh grew beyond " + std::to_string(long(max_facets_)) +
                                 " facets: the zero set is larger or more detailed than these criteria suggest; "
                                 "use a larger facet size or distance");
     return Base::is_bad(f, q);
@@ -295,9 +295,10 @@ std::vector<std::pair<Point_3, Point_3>> seed_brackets(const Function& f, const 
 /// \tparam Function callable with `Point_3` of `Surface_mesh_default_triangulation_3`'s traits
 ///         (Epick), returning a number; negative inside
 /// \tparam TriangleMesh a model of `MutableFaceGraph` (e.g. `Surface_mesh`)
-/// \throws Invalid_input_error if no inner point has f < 0, the radius is not positive, the
+/// \throws Invalid_input_error if no inner point has f < 0, the radius is not positive, or the
 ///         criteria would make more than `options.max_facets()` facets (they would not terminate
-///         in reasonable time), or the mesh grows beyond that many (`out` untouched)
+///         in reasonable time)
+/// \throws Resource_error if the mesh grows beyond `options.max_facets()` facets (`out` untouched)
 /// \throws Interrupted_error once `options.cancel_flag()` is raised (`out` untouched)
 template <class Function, class TriangleMesh>
 void mesh_implicit_surface(const Function& user_function, const std::array<double, 3>& centre, double radius,

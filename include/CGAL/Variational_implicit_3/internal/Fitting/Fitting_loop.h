@@ -233,8 +233,8 @@ private:
     Cubic_rbf_model snapshot = best;
     finish(snapshot);
     Measurement m;
-    if(!check_->mesh_and_measure(snapshot, m)) {  // the function kept has nothing to mesh
-      report.encloses_volume = false;
+    if(!check_->mesh_and_measure(snapshot, m)) {  // the function kept has nothing to mesh, or the mesher failed
+      if(check_->mesher_error().empty()) report.encloses_volume = false;
       return;
     }
     report.max_error = (std::max)(report.max_error, m.max_zero_set_error);

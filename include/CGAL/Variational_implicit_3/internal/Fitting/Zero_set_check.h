@@ -19,11 +19,13 @@
 #include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_tree.h>
 #include <CGAL/AABB_triangle_primitive.h>
+#include <CGAL/exceptions.h>
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <random>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -58,12 +60,17 @@ public:
     triangles_.clear();
     x_.clear();
     closest_.clear();
+    mesher_error_.clear();
     const auto t_mesh = Clock::now();
     try {
       mesher_(model, points_, triangles_, c_.options.cancel_flag(), max_facets(model));
     } catch(const Interrupted_error&) {
       report.seconds_mesh_check += Context::seconds_since(t_mesh);
       throw;
+    } catch(const Resource_error& e) {  // beyond max_facets()
+      record_mesher_failure(e.what());
+    } catch(const CGAL::Failure_exception& e) {  // a CGAL assertion in the mesher: the fit keeps its best function
+      record_mesher_failure(e.what());
     } catch(const Error&) {  // nothing the mesher could mesh
       points_.clear();
       triangles_.clear();
@@ -79,6 +86,10 @@ public:
     closest_ = measure_.zero_set_points(x_, q, m);
     return true;
   }
+
+  /// Why the last mesh check had no mesh although f may enclose a volume (the mesher failed, or its
+  /// mesh grew beyond the bound); empty if it had one, or if f had nothing to mesh.
+  const std::string& mesher_error() const { return mesher_error_; }
 
   /// The last checked mesh: vertices (user coordinates) and triangles.
   std::vector<std::array<double, 3>>& points() { return points_; }
@@ -158,6 +169,19 @@ public:
   }
 
 private:
+  // The mesher stopped without a mesh: the check fails (the fit ends as "mesh_check_failed" with its
+  // best function) and the report says why, on one line.
+  void record_mesher_failure(std::string why)
+  {
+    points_.clear();
+    triangles_.clear();
+    std::replace(why.begin(), why.end(), '\n', ' ');
+    mesher_error_ = why;
+    const std::string warning = "a mesh check failed: " + why;
+    std::vector<std::string>& w = c_.report.warnings;
+    if(std::find(w.begin(), w.end(), warning) == w.end()) w.push_back(warning);
+  }
+
   // A bound on a checked mesh's size, so that a zero set Surface_mesher cannot finish (the bowl of
   // benchmark/README.md ran for 927 s) ends the fit as "mesh_check_failed" instead of running on.
   // At facet distance d, Surface_mesher makes about area / (3.2 r d) facets where the surface's
@@ -242,6 +266,7 @@ private:
   Zero_set_mesher mesher_;
   bool keep_topology_;
   Thin_parts<Oracle> thin_parts_;
+  std::string mesher_error_;  // mesher_error()
   std::vector<std::array<double, 3>> points_;  // the last check's mesh
   std::vector<std::array<std::size_t, 3>> triangles_;
   std::vector<Vec3> x_;  // its vertices, normalized, and their closest points of the input
