@@ -4,7 +4,6 @@
 #include "shapes.h"
 
 #include <CGAL/Surface_mesh.h>
-#include <CGAL/exceptions.h>
 #include <CGAL/Variational_implicit_3/mesh_implicit_surface.h>
 #include <CGAL/make_variational_implicit.h>
 #include <CGAL/Polygon_mesh_processing/connected_components.h>
@@ -650,9 +649,9 @@ TEST(FittingBadInput, OptionsOutOfRange)
   EXPECT_NO_THROW(VI::internal::check_fitting_options(VI::Fitting_options(), std::size_t(memory / 7200)));
 }
 
-// A CGAL assertion inside the check's mesher (Surface_mesher raised one on a mesh far from the
-// origin, and the fit ended with neither model nor report) ends the fit with its best function and
-// says why, once.
+// A failed mesher (Surface_mesher raised an assertion on a mesh far from the origin, which
+// mesh_implicit_surface() turns into Numerical_error, and the fit ended with neither model nor
+// report) ends the fit with its best function and says why, once.
 TEST(Fitting, MesherFailureEndsTheFitWithItsBestFunction)
 {
   const Oracle oracle(sphere(1.0, 16));
@@ -661,8 +660,8 @@ TEST(Fitting, MesherFailureEndsTheFitWithItsBestFunction)
   const VI::internal::Zero_set_mesher failing = [&](const VI::Cubic_rbf_model&, std::vector<std::array<double, 3>>&,
                                                     std::vector<std::array<std::size_t, 3>>&, const std::atomic<bool>*, double) {
     ++calls;
-    throw CGAL::Assertion_exception("Surface_mesher", "false", "Surface_mesher.h", 401,
-                                    "A facet is not in conflict with its refinement point!");
+    throw VI::Numerical_error("Surface_mesher failed: CGAL ERROR: assertion violation! "
+                              "Explanation: A facet is not in conflict with its refinement point!");
   };
   const VI::Cubic_rbf_model m = VI::internal::fit_cubic_rbf(oracle, VI::Fitting_options(), r, failing);
   EXPECT_GE(calls, 2u);  // the loop's check, then the final one of the function kept

@@ -10,6 +10,7 @@
 #include <CGAL/Polygon_mesh_processing/measure.h>
 #include <CGAL/Polygon_mesh_processing/orientation.h>
 #include <CGAL/Surface_mesh.h>
+#include <CGAL/exceptions.h>
 #include <CGAL/Variational_implicit_3/Implicit_csg.h>
 #include <CGAL/Variational_implicit_3/mesh_implicit.h>
 #include <CGAL/make_variational_implicit.h>
@@ -274,6 +275,36 @@ TEST(SurfaceMesher, StopsOnceTheMeshOutgrowsItsBound)
   Mesh again;
   VI::mesh_implicit_surface(f, again, VI::Surface_meshing_options(o).max_facets(2 * facets));
   EXPECT_EQ(again.number_of_faces(), full.number_of_faces());
+}
+
+// An assertion of Surface_mesher's (here raised by the function itself, midway) comes out as the
+// package's Numerical_error on one line, the output untouched.
+TEST(SurfaceMesher, ItsAssertionsBecomeANumericalError)
+{
+  std::size_t calls = 0, limit = std::size_t(-1);
+  auto failing = [&calls, &limit](const Point& p) {
+    if(++calls > limit)
+      throw CGAL::Assertion_exception("Surface_mesher", "false", "test", 1, "raised by the test\nsecond line");
+    return std::sqrt(CGAL::squared_distance(p, Point(0, 0, 0))) - 1;
+  };
+  const auto f = VI::make_bounded_implicit(failing, Sphere(Point(0, 0, 0), 1.5 * 1.5), {Point(0, 0, 0)});
+  Mesh kept;
+  calls = 0;
+  VI::mesh_implicit_surface(f, kept, fine());
+  const std::size_t faces = kept.number_of_faces();
+  ASSERT_GT(calls, 1000u);
+  limit = calls / 2;  // past the seeding, inside the refinement
+  calls = 0;
+  try {
+    VI::mesh_implicit_surface(f, kept, fine());
+    ADD_FAILURE() << "the meshing went through " << calls << " calls";
+  } catch(const VI::Numerical_error& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("Surface_mesher failed"), std::string::npos) << what;
+    EXPECT_NE(what.find("raised by the test"), std::string::npos) << what;
+    EXPECT_EQ(what.find('\n'), std::string::npos) << what;
+  }
+  EXPECT_EQ(kept.number_of_faces(), faces);
 }
 
 // The zero set inside the given sphere only, closed by the sphere where f < 0 on it, with both

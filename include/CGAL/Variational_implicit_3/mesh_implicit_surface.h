@@ -26,6 +26,7 @@
 #include <CGAL/Surface_mesh_vertex_base_3.h>
 #include <CGAL/Triangulation_data_structure_3.h>
 #include <CGAL/boost/graph/helpers.h>
+#include <CGAL/exceptions.h>
 #include <CGAL/make_surface_mesh.h>
 
 #include <algorithm>
@@ -299,6 +300,7 @@ std::vector<std::pair<Point_3, Point_3>> seed_brackets(const Function& f, const 
 ///         criteria would make more than `options.max_facets()` facets (they would not terminate
 ///         in reasonable time)
 /// \throws Resource_error if the mesh grows beyond `options.max_facets()` facets (`out` untouched)
+/// \throws Numerical_error if Surface_mesher fails one of its own assertions (`out` untouched)
 /// \throws Interrupted_error once `options.cancel_flag()` is raised (`out` untouched)
 template <class Function, class TriangleMesh>
 void mesh_implicit_surface(const Function& user_function, const std::array<double, 3>& centre, double radius,
@@ -338,7 +340,13 @@ void mesh_implicit_surface(const Function& user_function, const std::array<doubl
     tr.insert(on_surface.begin(), on_surface.end());
   }
   const internal::Size_capped_criteria_3<C2t3> criteria(options.angle(), size, distance, c2t3, options.max_facets());
-  CGAL::make_surface_mesh(c2t3, surface, criteria, CGAL::Manifold_tag(), 0);
+  try {
+    CGAL::make_surface_mesh(c2t3, surface, criteria, CGAL::Manifold_tag(), 0);
+  } catch(const CGAL::Failure_exception& e) {  // an assertion of Surface_mesher's (spot 1e10 from the origin raised one)
+    std::string why = e.what();
+    std::replace(why.begin(), why.end(), '\n', ' ');
+    throw Numerical_error("Surface_mesher failed: " + why);
+  }
   if(c2t3.number_of_facets() == 0) throw Invalid_input_error("the mesher found no surface (empty zero set?)");
 
   clear(out);

@@ -19,7 +19,6 @@
 #include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_tree.h>
 #include <CGAL/AABB_triangle_primitive.h>
-#include <CGAL/exceptions.h>
 
 #include <algorithm>
 #include <array>
@@ -69,7 +68,7 @@ public:
       throw;
     } catch(const Resource_error& e) {  // beyond max_facets()
       record_mesher_failure(e.what());
-    } catch(const CGAL::Failure_exception& e) {  // a CGAL assertion in the mesher: the fit keeps its best function
+    } catch(const Numerical_error& e) {  // the mesher failed: the fit keeps its best function
       record_mesher_failure(e.what());
     } catch(const Error&) {  // nothing the mesher could mesh
       points_.clear();
@@ -171,11 +170,10 @@ public:
 private:
   // The mesher stopped without a mesh: the check fails (the fit ends as "mesh_check_failed" with its
   // best function) and the report says why, on one line.
-  void record_mesher_failure(std::string why)
+  void record_mesher_failure(const std::string& why)
   {
     points_.clear();
     triangles_.clear();
-    std::replace(why.begin(), why.end(), '\n', ' ');
     mesher_error_ = why;
     const std::string warning = "a mesh check failed: " + why;
     std::vector<std::string>& w = c_.report.warnings;
