@@ -114,6 +114,7 @@ inline Json report_json(const CGAL::Variational_implicit_3::Fitting_report& r, c
     j["mesh"] = Json{{"vertices", mesh->vertices}, {"faces", mesh->faces}, {"max_distance", mesh->max_distance},
                      {"checked_mesh", mesh->checked}};
   j["dropped_offsets"] = r.dropped_offsets;
+  j["thin_pairs"] = r.thin_pairs;
   j["inner_triangles"] = r.inner_triangles;
   j["worst"] = Json::array();
   for(const auto& w : r.worst) {

@@ -231,6 +231,62 @@ TEST(Fitting, HandleThatCannotBeRemovedIsReportedAtItsPlace)
   EXPECT_LT(nearest, 0.02 * r.diagonal);
 }
 
+// The seed's constraints, as the solver gets them (internal: the selection alone, no solve), in
+// the input's units.
+struct Constraints_recorder
+{
+  std::vector<VI::internal::Vec3> points;
+  std::vector<double> values;
+  void add_constraints(const std::vector<VI::internal::Vec3>& p, const std::vector<double>& v)
+  {
+    points.insert(points.end(), p.begin(), p.end());
+    values.insert(values.end(), v.begin(), v.end());
+  }
+};
+
+Constraints_recorder seed_constraints(const Oracle& oracle, const VI::Fitting_options& o, VI::Fitting_report& r)
+{
+  VI::internal::Fitting_context<Oracle> c(oracle, o, r);
+  const VI::internal::Surface_sampler sampler(c.points, oracle.triangles(), oracle.triangle_signs());
+  c.set_sampler(sampler, true);
+  VI::internal::Constraint_selection<Oracle> selection(c);
+  selection.seed();
+  Constraints_recorder out;
+  selection.take_pending(out);
+  for(auto& p : out.points) p = VI::internal::Fitting_context<Oracle>::to_array(c.user(p));
+  for(double& v : out.values) v *= c.diagonal;
+  return out;
+}
+
+// A plate a thousandth of its diagonal thick is too thin for an inward offset (the smallest tried,
+// 0.00125 of the diagonal at the default offset, crosses its other sheet): its surface points get
+// a pair on their normal, and the inner point of each pair lies inside the plate, no deeper than
+// its midplane, valued by its exact signed distance. A box as thick as it is wide gets none.
+TEST(ConstraintSelection, WallsTooThinForAnOffsetGetPairsBesideTheSurface)
+{
+  const double tol = 2e-3, diagonal = std::sqrt(8.0);  // the plate's box: 2 x 2 x (thin)
+  const double t = 1e-3 * diagonal;
+  const Oracle plate(box(Kernel::Point_3(-1, -1, -t / 2), Kernel::Point_3(1, 1, t / 2), 12));
+  VI::Fitting_report r;
+  const Constraints_recorder c = seed_constraints(plate, VI::Fitting_options().tolerance(tol), r);
+  EXPECT_GT(r.thin_pairs, 100u);  // most of the seed's 300 points lie on the plate's faces
+  std::size_t inside = 0;
+  for(std::size_t i = 0; i < c.points.size(); ++i) {
+    const Kernel::Point_3 p(c.points[i][0], c.points[i][1], c.points[i][2]);
+    if(std::abs(p.x()) > 1 - t || std::abs(p.y()) > 1 - t) continue;  // the rim: its distances are the sides'
+    const double exact = CGAL::to_double(plate.signed_distance(p));
+    EXPECT_NEAR(c.values[i], exact, 1e-9 * diagonal) << "constraint " << i;
+    if(c.values[i] < 0) {
+      ++inside;
+      EXPECT_GE(c.values[i], -t / 2 * (1 + 1e-9)) << "constraint " << i << " beyond the midplane";
+    }
+  }
+  EXPECT_GT(inside, 100u);
+  VI::Fitting_report thick;
+  seed_constraints(Oracle(box(Kernel::Point_3(-1, -1, -1), Kernel::Point_3(1, 1, 1), 12)), VI::Fitting_options().tolerance(tol), thick);
+  EXPECT_EQ(thick.thin_pairs, 0u);
+}
+
 // A fit stopped short is judged on the mesh it returns, both ways: its error is at least every
 // input vertex's distance to that mesh, whatever its samples' first-order distances say. A plate
 // thinner than the tolerance, after one round, has a zero set of a small part of it: its samples

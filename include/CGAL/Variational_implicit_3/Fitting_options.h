@@ -111,6 +111,7 @@ struct Fitting_report
   std::string stop_reason;                   ///< "converged", "max_centers", "max_iterations", "time_budget", "callback", "no_admissible_constraints", "mesh_check_limit", "mesh_check_failed" (the mesher found no surface, failed, or made a mesh beyond the check's bound; `warnings` says which of the last two), "topology_differs" (the checked mesh is within the tolerance but its topology is not the input's, and nothing was found to add where it differs), "interrupted" (`Fitting_options::cancel_flag()`), "stalled" (no 10% gain in 6 iterations, above 3x the tolerance while the centres doubled, or with the largest error at one spot)
   std::vector<Fitting_error_location> worst;  ///< the result's largest errors (up to 10, apart), worst first
   std::size_t dropped_offsets = 0;           ///< off-surface constraints dropped (could not be placed even after shrinking)
+  std::size_t thin_pairs = 0;                ///< pairs of constraints beside surface points where a wall or gap is too thin for an offset
   std::size_t inner_triangles = 0;           ///< input triangles with the inside on both sides (sheets within a self-intersecting or overlapping input), not followed
   bool lu_fallback = false;                  ///< the solver fell back from Cholesky to LU
   double seconds_oracle = 0;                 ///< building the oracle and querying it

@@ -5,7 +5,9 @@
 // sides), then, after each measurement, the worst points it found — wrongly signed points and
 // zero-set points with their exact signed distances, surface samples with value 0 (and an offset
 // where |grad f| strays from 1), the topology check's probes — kept apart so that one bulge does
-// not take a whole batch. New constraints wait here until the solver takes them (take_pending()).
+// not take a whole batch. Where a wall or gap is too thin for an offset, a surface point gets a
+// pair of constraints close beside it instead (add_thin_pairs()). New constraints wait here until
+// the solver takes them (take_pending()).
 
 #ifndef CGAL_VARIATIONAL_IMPLICIT_3_INTERNAL_CONSTRAINT_SELECTION_H
 #define CGAL_VARIATIONAL_IMPLICIT_3_INTERNAL_CONSTRAINT_SELECTION_H
@@ -32,7 +34,7 @@ class Constraint_selection
 
 public:
   explicit Constraint_selection(Context& context)
-    : c_(context), constraints_grid_(context.tol / 2), topology_grid_(context.tol / 2)
+    : c_(context), constraints_grid_(context.tol / 2), topology_grid_(context.tol / 2), thin_grid_(context.tol / 4)
   {}
 
   /// Well-spread surface points (farthest-point sampling of random ones, creases included) with
@@ -85,42 +87,111 @@ private:
   }
 
   // No constraint within `spacing` of p (tol/2 unless the topology constraints crowd it, see
-  // select()), nor a topology constraint within tol/16: they sit closer together, in walls and gaps
-  // thinner than the tolerance, and must not keep the fit from following the surface beside them
-  // (add_topology_constraints()).
+  // select()), nor a topology constraint or a thin pair's surface point within tol/16: they sit
+  // closer together, in walls and gaps thinner than the tolerance, and must not keep the fit from
+  // following the surface beside them (add_topology_constraints(), add_thin_pairs()).
   bool clear_of_constraints(const Vec3& p, double spacing) const
   {
-    return !constraints_grid_.has_point_within(p, spacing) && !topology_grid_.has_point_within(p, c_.tol / 16);
+    return !constraints_grid_.has_point_within(p, spacing) && !topology_grid_.has_point_within(p, c_.tol / 16) &&
+           !thin_grid_.has_point_within(p, c_.tol / 16);
+  }
+
+  // The offset point p + side * d * n of each sample in `todo`, its distance to the input, and
+  // whether it fits: on its side of the input, with its closest input point within d/2 of p (it
+  // crosses no other sheet of the input).
+  struct Offset
+  {
+    Vec3 u;
+    double distance;
+    bool fits;
+  };
+  std::vector<Offset> offsets_at(const std::vector<Surface_sample>& samples, const std::vector<int>& sides,
+                                 const std::vector<std::size_t>& todo, double d) const
+  {
+    std::vector<Point_3> q;
+    for(std::size_t i : todo) q.push_back(c_.user(add_scaled(samples[i].p, sides[i] * d, samples[i].n)));
+    const auto closest = c_.oracle.closest_points(q);
+    const auto inside = c_.oracle.are_inside(q);
+    std::vector<Offset> out;
+    for(std::size_t k = 0; k < todo.size(); ++k) {
+      const std::size_t i = todo[k];
+      const Vec3 u = c_.normalize(q[k]);
+      const Vec3 p = c_.normalize(closest[k].first);
+      const bool right_side = (inside[k] != 0) == (sides[i] < 0);
+      out.push_back(Offset{u, std::sqrt(squared_distance(u, p)), right_side && squared_distance(p, samples[i].p) <= 0.25 * d * d});
+    }
+    return out;
   }
 
   // Off-surface constraints at p + side * delta * n (side = +1 outside, -1 inside) for every sample:
   // the value is the exact signed distance there; the offset is halved (up to three times) while the
-  // offset point's closest surface point is not near p or its side is wrong, then dropped.
-  void add_offsets(const std::vector<Surface_sample>& samples, const std::vector<int>& sides)
+  // offset point's closest surface point is not near p or its side is wrong. Where it never fits,
+  // the input is thinner than that on this side: a thin pair (add_thin_pairs()). An offset that fits
+  // but lies too near other constraints is dropped. `thin_only[i]` (if given) asks for the thin pair
+  // alone: where an offset fits, sample i gets nothing.
+  void add_offsets(const std::vector<Surface_sample>& samples, const std::vector<int>& sides, const std::vector<char>& thin_only = {})
   {
     std::vector<std::size_t> todo(samples.size());
     std::iota(todo.begin(), todo.end(), std::size_t(0));
+    std::vector<char> fitted(samples.size(), 0);
     double d = c_.delta;
     for(int round = 0; round < 4 && !todo.empty(); ++round, d /= 2) {
-      std::vector<Point_3> q;
-      for(std::size_t i : todo) q.push_back(c_.user(add_scaled(samples[i].p, sides[i] * d, samples[i].n)));
-      const auto closest = c_.oracle.closest_points(q);
-      const auto inside = c_.oracle.are_inside(q);
+      const std::vector<Offset> offsets = offsets_at(samples, sides, todo, d);
       std::vector<std::size_t> retry;
       for(std::size_t k = 0; k < todo.size(); ++k) {
         const std::size_t i = todo[k];
-        const Vec3 u = c_.normalize(q[k]);
-        const Vec3 p = c_.normalize(closest[k].first);
-        const double dist = std::sqrt(squared_distance(u, p));
-        const bool right_side = (inside[k] != 0) == (sides[i] < 0);
-        if(right_side && squared_distance(p, samples[i].p) <= 0.25 * d * d && clear_of_constraints(u, c_.tol / 2))
-          add_constraint(u, sides[i] < 0 ? -dist : dist);
+        const Offset& o = offsets[k];
+        if(o.fits) fitted[i] = 1;
+        if(o.fits && !thin_only.empty() && thin_only[i]) continue;
+        if(o.fits && clear_of_constraints(o.u, c_.tol / 2))
+          add_constraint(o.u, sides[i] < 0 ? -o.distance : o.distance);
         else
           retry.push_back(i);
       }
       todo.swap(retry);
     }
-    c_.report.dropped_offsets += todo.size();
+    std::vector<std::size_t> thin, crowded;
+    for(std::size_t i : todo) (fitted[i] ? crowded : thin).push_back(i);
+    thin = add_thin_pairs(samples, sides, std::move(thin), d);
+    if(!thin_only.empty())  // a probe for a thin pair is no offset dropped
+      thin.erase(std::remove_if(thin.begin(), thin.end(), [&](std::size_t i) { return thin_only[i] != 0; }), thin.end());
+    c_.report.dropped_offsets += thin.size() + crowded.size();
+  }
+
+  // Samples whose offset on their side did not fit down to 2d (a wall or gap thinner than about
+  // 4d there): the offset keeps halving until it fits, at d' (the part's half-thickness lies between
+  // d' and 2d'), and the sample gets a pair of constraints on its normal at d' / 2 on both sides, valued
+  // -d' / 2 and +d' / 2. A pair is a difference quotient of the gradient: in a model of a slab of
+  // thickness t between columns of constraints s apart (benchmark/thin_wall_model.py --pairs), pairs
+  // t/4 and t/8 from each sheet keep 51% and 66% of the wall's depth midway at t/s = 0.2, and 93%
+  // and 96% at t/s = 1, where an offset outside each sheet and a midpoint keep 23% and 87%. Closer
+  // pairs keep more (81% at t/32, near an exact normal constraint's 86%), but the system's
+  // conditioning grows as a pair closes. So a pair stays at least tol/16 from its surface point:
+  // on horse, pairs allowed down to tol/512 (at its needles' tips the wall's thickness goes to 0)
+  // broke the dense solver's Cholesky factorization, whose LU fallback then took 14 s a round,
+  // four times the fit. Pairs keep a quarter tolerance apart. Returns the samples too thin for an
+  // offset of tol/8.
+  std::vector<std::size_t> add_thin_pairs(const std::vector<Surface_sample>& samples, const std::vector<int>& sides,
+                                          std::vector<std::size_t> todo, double d)
+  {
+    for(; d >= c_.tol / 8 && !todo.empty(); d /= 2) {
+      const std::vector<Offset> offsets = offsets_at(samples, sides, todo, d);
+      std::vector<std::size_t> retry;
+      for(std::size_t k = 0; k < todo.size(); ++k) {
+        const std::size_t i = todo[k];
+        if(!offsets[k].fits) { retry.push_back(i); continue; }
+        if(thin_grid_.has_point_within(samples[i].p, c_.tol / 4)) continue;
+        const double e = d / 2;
+        thin_grid_.insert(samples[i].p);
+        pending_points_.push_back(add_scaled(samples[i].p, e, samples[i].n));
+        pending_values_.push_back(e);
+        pending_points_.push_back(add_scaled(samples[i].p, -e, samples[i].n));
+        pending_values_.push_back(-e);
+        ++c_.report.thin_pairs;
+      }
+      todo.swap(retry);
+    }
+    return todo;
   }
 
   bool select(const Measurement& m, std::size_t centers, double min_spacing)
@@ -137,6 +208,7 @@ private:
     std::size_t added = add_topology_constraints(m, budget);
     std::vector<Surface_sample> offset_at;
     std::vector<int> offset_side;
+    std::vector<char> offset_thin_only;
     std::vector<char> taken(m.surface.size(), 0);
     for(double radius = (std::max)(tol, 0.5 * spacing);; radius /= 2) {
       radius = (std::max)(radius, tol);
@@ -177,13 +249,23 @@ private:
         if(!(c.gradient_norm >= 0.7 && c.gradient_norm <= 1.4) && added < budget) {
           offset_at.push_back(Surface_sample{c.p, c.n});
           offset_side.push_back(+1);
+          offset_thin_only.push_back(0);
           ++added;
+        }
+        // A wall behind it or a gap in front of it too thin for an offset gets a thin pair.
+        offset_at.push_back(Surface_sample{c.p, c.n});
+        offset_side.push_back(-1);
+        offset_thin_only.push_back(1);
+        if(c.gradient_norm >= 0.7 && c.gradient_norm <= 1.4) {  // else the offset above looks outward
+          offset_at.push_back(Surface_sample{c.p, c.n});
+          offset_side.push_back(+1);
+          offset_thin_only.push_back(1);
         }
       }
       if(added >= budget / 2 || radius <= tol) break;
     }
     const auto t_oracle = Clock::now();
-    add_offsets(offset_at, offset_side);
+    add_offsets(offset_at, offset_side, offset_thin_only);
     c_.report.seconds_oracle += Context::seconds_since(t_oracle);
     return !pending_points_.empty();
   }
@@ -212,6 +294,7 @@ private:
   Context& c_;
   Point_hash_grid constraints_grid_;
   Point_hash_grid topology_grid_;  // the topology constraints (add_topology_constraints())
+  Point_hash_grid thin_grid_;      // the surface points given thin pairs (add_thin_pairs())
   std::vector<Vec3> pending_points_;
   std::vector<double> pending_values_;
 };
