@@ -261,8 +261,9 @@ Constraints_recorder seed_constraints(const Oracle& oracle, const VI::Fitting_op
 // A plate a thousandth of its diagonal thick is too thin for an inward offset (the smallest tried,
 // 0.00125 of the diagonal at the default offset, crosses its other sheet): its surface points get
 // a pair on their normal, and the inner point of each pair lies inside the plate, no deeper than
-// its midplane, valued by its exact signed distance. A box as thick as it is wide gets pairs
-// only where its corners make thin wedges (one, measured).
+// its midplane, valued by its exact signed distance. A box as thick as it is wide gets none: near
+// its edges an inward offset comes near the other face, but crosses no sheet (a version that paired
+// every offset which never fitted gave it one, and pulled f towards 0 inside overlapping parts).
 TEST(ConstraintSelection, WallsTooThinForAnOffsetGetPairsBesideTheSurface)
 {
   const double tol = 2e-3, diagonal = std::sqrt(8.0);  // the plate's box: 2 x 2 x (thin)
@@ -285,7 +286,7 @@ TEST(ConstraintSelection, WallsTooThinForAnOffsetGetPairsBesideTheSurface)
   EXPECT_GT(inside, 100u);
   VI::Fitting_report thick;
   seed_constraints(Oracle(box(Kernel::Point_3(-1, -1, -1), Kernel::Point_3(1, 1, 1), 12)), VI::Fitting_options().tolerance(tol), thick);
-  EXPECT_LE(thick.thin_pairs, 8u);  // at most one a corner
+  EXPECT_EQ(thick.thin_pairs, 0u);
 }
 
 // A fit stopped short is judged on the mesh it returns, both ways: its error is at least every

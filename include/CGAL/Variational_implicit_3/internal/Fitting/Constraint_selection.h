@@ -64,9 +64,10 @@ public:
   bool select(const Measurement& m, std::size_t centers)
   {
     if(select(m, centers, c_.tol / 2)) return true;
-    // The interpolant can bulge beside the dense topology constraints of a thin wall, where the
-    // surface's constraints left no room at tol/2 (horse): there, half of it.
-    return !topology_grid_.empty() && select(m, centers, c_.tol / 4);
+    // The interpolant can bulge beside the dense constraints of a thin part (the topology check's,
+    // horse; thin pairs, two spheres half a tolerance apart), where the surface's constraints left
+    // no room at tol/2: there, half of it.
+    return (!topology_grid_.empty() || !thin_grid_.empty()) && select(m, centers, c_.tol / 4);
   }
 
   /// Hands the constraints added since the last call to `solver` (its add_constraints()).
@@ -96,14 +97,15 @@ private:
            !thin_grid_.has_point_within(p, c_.tol / 16);
   }
 
-  // The offset point p + side * d * n of each sample in `todo`, its distance to the input, and
-  // whether it fits: on its side of the input, with its closest input point within d/2 of p (it
-  // crosses no other sheet of the input).
+  // The offset point p + side * d * n of each sample in `todo`, its distance to the input, whether
+  // it fits (on its side of the input, with its closest input point within d/2 of p: it comes near
+  // no other sheet of the input) and whether it crossed to the input's other side.
   struct Offset
   {
     Vec3 u;
     double distance;
     bool fits;
+    bool crossed;
   };
   std::vector<Offset> offsets_at(const std::vector<Surface_sample>& samples, const std::vector<int>& sides,
                                  const std::vector<std::size_t>& todo, double d) const
@@ -118,22 +120,26 @@ private:
       const Vec3 u = c_.normalize(q[k]);
       const Vec3 p = c_.normalize(closest[k].first);
       const bool right_side = (inside[k] != 0) == (sides[i] < 0);
-      out.push_back(Offset{u, std::sqrt(squared_distance(u, p)), right_side && squared_distance(p, samples[i].p) <= 0.25 * d * d});
+      out.push_back(Offset{u, std::sqrt(squared_distance(u, p)), right_side && squared_distance(p, samples[i].p) <= 0.25 * d * d,
+                           !right_side});
     }
     return out;
   }
 
   // Off-surface constraints at p + side * delta * n (side = +1 outside, -1 inside) for every sample:
   // the value is the exact signed distance there; the offset is halved (up to three times) while the
-  // offset point's closest surface point is not near p or its side is wrong. Where it never fits,
-  // the input is thinner than that on this side: a thin pair (add_thin_pairs()). An offset that fits
-  // but lies too near other constraints is dropped. `thin_only[i]` (if given) asks for the thin pair
-  // alone: where an offset fits, sample i gets nothing.
+  // offset point's closest surface point is not near p or its side is wrong. Where it never fits
+  // and crossed the input's other sheet on the way, the input is thinner than that on this side: a
+  // thin pair (add_thin_pairs()). Where it never fits without crossing, another sheet only comes
+  // near: a crease's other face, or an inner wall of overlapping parts, which is no thin part (pairs
+  // there pulled f towards 0 deep inside a union of two spheres). Those offsets, and those that fit
+  // but lie too near other constraints, are dropped. `thin_only[i]` (if given) asks for the thin
+  // pair alone: where an offset fits, sample i gets nothing.
   void add_offsets(const std::vector<Surface_sample>& samples, const std::vector<int>& sides, const std::vector<char>& thin_only = {})
   {
     std::vector<std::size_t> todo(samples.size());
     std::iota(todo.begin(), todo.end(), std::size_t(0));
-    std::vector<char> fitted(samples.size(), 0);
+    std::vector<char> fitted(samples.size(), 0), crossed(samples.size(), 0);
     double d = c_.delta;
     for(int round = 0; round < 4 && !todo.empty(); ++round, d /= 2) {
       const std::vector<Offset> offsets = offsets_at(samples, sides, todo, d);
@@ -142,6 +148,7 @@ private:
         const std::size_t i = todo[k];
         const Offset& o = offsets[k];
         if(o.fits) fitted[i] = 1;
+        if(o.crossed) crossed[i] = 1;
         if(o.fits && !thin_only.empty() && thin_only[i]) continue;
         if(o.fits && clear_of_constraints(o.u, c_.tol / 2))
           add_constraint(o.u, sides[i] < 0 ? -o.distance : o.distance);
@@ -150,12 +157,13 @@ private:
       }
       todo.swap(retry);
     }
-    std::vector<std::size_t> thin, crowded;
-    for(std::size_t i : todo) (fitted[i] ? crowded : thin).push_back(i);
+    std::vector<std::size_t> thin, dropped;
+    for(std::size_t i : todo) (!fitted[i] && crossed[i] ? thin : dropped).push_back(i);
     thin = add_thin_pairs(samples, sides, std::move(thin), d);
+    thin.insert(thin.end(), dropped.begin(), dropped.end());
     if(!thin_only.empty())  // a probe for a thin pair is no offset dropped
       thin.erase(std::remove_if(thin.begin(), thin.end(), [&](std::size_t i) { return thin_only[i] != 0; }), thin.end());
-    c_.report.dropped_offsets += thin.size() + crowded.size();
+    c_.report.dropped_offsets += thin.size();
   }
 
   // Samples whose offset on their side did not fit down to 2d (a wall or gap thinner than about
