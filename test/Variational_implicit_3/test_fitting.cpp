@@ -284,6 +284,11 @@ TEST(ConstraintSelection, WallsTooThinForAnOffsetGetPairsBesideTheSurface)
     }
   }
   EXPECT_GT(inside, 100u);
+  // A pair takes two centres where an offset took one: under a low centre cap the seed's 20 points
+  // with their offsets and pairs made 64 constraints (measured) before pairs kept to the cap.
+  VI::Fitting_report capped;
+  EXPECT_LE(seed_constraints(plate, VI::Fitting_options().tolerance(tol).max_centers(60), capped).points.size(), 60u);
+  EXPECT_GT(capped.thin_pairs, 0u);
   VI::Fitting_report thick;
   seed_constraints(Oracle(box(Kernel::Point_3(-1, -1, -1), Kernel::Point_3(1, 1, 1), 12)), VI::Fitting_options().tolerance(tol), thick);
   EXPECT_EQ(thick.thin_pairs, 0u);

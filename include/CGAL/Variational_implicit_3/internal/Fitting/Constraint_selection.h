@@ -56,7 +56,7 @@ public:
       both.push_back(s);
       sides.push_back(-1);
     }
-    add_offsets(both, sides);
+    add_offsets(both, sides, c_.options.max_centers());
   }
 
   /// Adds the worst points of `m` (a measurement of a function of `centers` centres) as constraints;
@@ -134,8 +134,11 @@ private:
   // near: a crease's other face, or an inner wall of overlapping parts, which is no thin part (pairs
   // there pulled f towards 0 deep inside a union of two spheres). Those offsets, and those that fit
   // but lie too near other constraints, are dropped. `thin_only[i]` (if given) asks for the thin
-  // pair alone: where an offset fits, sample i gets nothing.
-  void add_offsets(const std::vector<Surface_sample>& samples, const std::vector<int>& sides, const std::vector<char>& thin_only = {})
+  // pair alone: where an offset fits, sample i gets nothing. A pair takes two centres where an
+  // offset took one, and a probe's none were counted: pairs stop where the constraints pending
+  // would outgrow `room` (the centre cap less the centres solved).
+  void add_offsets(const std::vector<Surface_sample>& samples, const std::vector<int>& sides, std::size_t room,
+                   const std::vector<char>& thin_only = {})
   {
     std::vector<std::size_t> todo(samples.size());
     std::iota(todo.begin(), todo.end(), std::size_t(0));
@@ -159,7 +162,7 @@ private:
     }
     std::vector<std::size_t> thin, dropped;
     for(std::size_t i : todo) (!fitted[i] && crossed[i] ? thin : dropped).push_back(i);
-    thin = add_thin_pairs(samples, sides, std::move(thin), d);
+    thin = add_thin_pairs(samples, sides, std::move(thin), d, room);
     thin.insert(thin.end(), dropped.begin(), dropped.end());
     if(!thin_only.empty())  // a probe for a thin pair is no offset dropped
       thin.erase(std::remove_if(thin.begin(), thin.end(), [&](std::size_t i) { return thin_only[i] != 0; }), thin.end());
@@ -180,14 +183,14 @@ private:
   // four times the fit. Pairs keep a quarter tolerance apart. Returns the samples too thin for an
   // offset of tol/8.
   std::vector<std::size_t> add_thin_pairs(const std::vector<Surface_sample>& samples, const std::vector<int>& sides,
-                                          std::vector<std::size_t> todo, double d)
+                                          std::vector<std::size_t> todo, double d, std::size_t room)
   {
     for(; d >= c_.tol / 8 && !todo.empty(); d /= 2) {
       const std::vector<Offset> offsets = offsets_at(samples, sides, todo, d);
       std::vector<std::size_t> retry;
       for(std::size_t k = 0; k < todo.size(); ++k) {
         const std::size_t i = todo[k];
-        if(!offsets[k].fits) { retry.push_back(i); continue; }
+        if(!offsets[k].fits || pending_points_.size() + 2 > room) { retry.push_back(i); continue; }
         if(thin_grid_.has_point_within(samples[i].p, c_.tol / 4)) continue;
         const double e = d / 2;
         thin_grid_.insert(samples[i].p);
@@ -273,7 +276,7 @@ private:
       if(added >= budget / 2 || radius <= tol) break;
     }
     const auto t_oracle = Clock::now();
-    add_offsets(offset_at, offset_side, offset_thin_only);
+    add_offsets(offset_at, offset_side, room, offset_thin_only);
     c_.report.seconds_oracle += Context::seconds_since(t_oracle);
     return !pending_points_.empty();
   }
