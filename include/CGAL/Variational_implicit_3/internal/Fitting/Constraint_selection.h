@@ -162,11 +162,11 @@ private:
     }
     std::vector<std::size_t> thin, dropped;
     for(std::size_t i : todo) (!fitted[i] && crossed[i] ? thin : dropped).push_back(i);
-    thin = add_thin_pairs(samples, sides, std::move(thin), d, room);
-    thin.insert(thin.end(), dropped.begin(), dropped.end());
-    if(!thin_only.empty())  // a probe for a thin pair is no offset dropped
-      thin.erase(std::remove_if(thin.begin(), thin.end(), [&](std::size_t i) { return thin_only[i] != 0; }), thin.end());
-    c_.report.dropped_offsets += thin.size();
+    const std::vector<std::size_t> too_thin = add_thin_pairs(samples, sides, std::move(thin), d, room);
+    dropped.insert(dropped.end(), too_thin.begin(), too_thin.end());
+    c_.report.dropped_offsets += std::count_if(dropped.begin(), dropped.end(), [&](std::size_t i) {
+      return thin_only.empty() || !thin_only[i];  // a probe for a thin pair is no offset dropped
+    });
   }
 
   // Samples whose offset on their side did not fit down to 2d (a wall or gap thinner than about
@@ -220,6 +220,11 @@ private:
     std::vector<Surface_sample> offset_at;
     std::vector<int> offset_side;
     std::vector<char> offset_thin_only;
+    auto ask_offset = [&](const Candidate& c, int side, bool thin_only) {
+      offset_at.push_back(Surface_sample{c.p, c.n});
+      offset_side.push_back(side);
+      offset_thin_only.push_back(thin_only);
+    };
     std::vector<char> taken(m.surface.size(), 0);
     for(double radius = (std::max)(tol, 0.5 * spacing);; radius /= 2) {
       radius = (std::max)(radius, tol);
@@ -257,21 +262,14 @@ private:
         batch.insert(c.p);
         add_constraint(c.p, 0.0);
         ++added;
-        if(!(c.gradient_norm >= 0.7 && c.gradient_norm <= 1.4) && added < budget) {
-          offset_at.push_back(Surface_sample{c.p, c.n});
-          offset_side.push_back(+1);
-          offset_thin_only.push_back(0);
+        const bool unit_gradient = c.gradient_norm >= 0.7 && c.gradient_norm <= 1.4;
+        if(!unit_gradient && added < budget) {
+          ask_offset(c, +1, false);
           ++added;
         }
         // A wall behind it or a gap in front of it too thin for an offset gets a thin pair.
-        offset_at.push_back(Surface_sample{c.p, c.n});
-        offset_side.push_back(-1);
-        offset_thin_only.push_back(1);
-        if(c.gradient_norm >= 0.7 && c.gradient_norm <= 1.4) {  // else the offset above looks outward
-          offset_at.push_back(Surface_sample{c.p, c.n});
-          offset_side.push_back(+1);
-          offset_thin_only.push_back(1);
-        }
+        ask_offset(c, -1, true);
+        if(unit_gradient) ask_offset(c, +1, true);  // else the offset above looks outward
       }
       if(added >= budget / 2 || radius <= tol) break;
     }
