@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
@@ -20,6 +21,7 @@
 #include <limits>
 #include <optional>
 #include <random>
+#include <thread>
 
 using namespace varimp_test;
 namespace VI = CGAL::Variational_implicit_3;
@@ -649,6 +651,73 @@ TEST(Fitting, CancelFlagBeforeTheFirstIterationThrows)
   EXPECT_EQ(r.stop_reason, "interrupted");
   EXPECT_TRUE(r.iterations.empty());
   EXPECT_GT(r.input.faces, 0u);  // the report still tells what the input was
+}
+
+// The time budget stops a phase under way, not only between iterations: here the second
+// iteration's measurement, entered (through the phase callback) after the budget has passed. The
+// result is the first iteration's function. Without the deadline's flag the measurement ran to its
+// end and the budget stopped the fit after two iterations.
+TEST(Fitting, TimeBudgetStopsThePhaseUnderWay)
+{
+  typedef std::chrono::steady_clock Clock;
+  const double budget = 2;  // the first iteration of this torus takes a fraction of it
+  std::optional<Clock::time_point> first_phase;
+  int measurements = 0;
+  std::vector<VI::Cubic_rbf_model> models;
+  VI::Fitting_report r;
+  const Function f = fit(torus(1.0, 0.35, 32, 16),
+                         VI::Fitting_options()
+                             .tolerance(1e-4)
+                             .time_budget(budget)
+                             .mesh_check(false)
+                             .model_callback([&](const VI::Fitting_iteration&, const VI::Cubic_rbf_model& m) { models.push_back(m); })
+                             .phase_callback([&](const char* phase) {
+                               if(!first_phase) first_phase = Clock::now();  // not before the fit's start
+                               if(std::strcmp(phase, "measure") == 0 && ++measurements == 2)
+                                 std::this_thread::sleep_until(*first_phase + std::chrono::duration<double>(budget + 0.5));
+                             }),
+                         r);
+  ASSERT_EQ(measurements, 2) << "the first iteration took the whole budget: the test needs a larger one";
+  EXPECT_EQ(r.stop_reason, "time_budget");
+  ASSERT_EQ(r.iterations.size(), 1u);
+  ASSERT_EQ(models.size(), 1u);
+  EXPECT_EQ(f.model().weights, models[0].weights);
+  EXPECT_EQ(r.centers, r.iterations[0].centers);
+}
+
+// The deadline's flag: it forwards the caller's flag at once, and rises at the deadline only once
+// armed (a fit arms it when its first iteration has a function to return).
+TEST(DeadlineFlag, RisesAtTheDeadlineOnlyOnceArmed)
+{
+  typedef VI::internal::Deadline_flag Flag;
+  const auto wait_for = [](const std::atomic<bool>* f) {
+    const auto until = Flag::Clock::now() + std::chrono::seconds(20);
+    while(!f->load() && Flag::Clock::now() < until) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    return f->load();
+  };
+  {
+    Flag past(nullptr, true, Flag::Clock::now());
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    EXPECT_FALSE(past.flag()->load()) << "raised before it was armed";
+    past.arm();
+    EXPECT_TRUE(wait_for(past.flag()));
+    EXPECT_TRUE(past.deadline_passed());
+  }
+  {
+    std::atomic<bool> caller{false};
+    Flag later(&caller, true, Flag::Clock::now() + std::chrono::hours(1));
+    later.arm();
+    EXPECT_NE(later.flag(), &caller);
+    EXPECT_FALSE(later.flag()->load());
+    caller = true;
+    EXPECT_TRUE(wait_for(later.flag()));
+    EXPECT_FALSE(later.deadline_passed()) << "the caller's stop is not the budget's";
+  }
+  {
+    std::atomic<bool> caller{false};
+    const Flag none(&caller, false, Flag::Clock::now());
+    EXPECT_EQ(none.flag(), &caller);  // no deadline: the caller's flag itself, no thread
+  }
 }
 
 // Every feature below the tolerance and the offset: the function encloses nothing, and the report

@@ -149,7 +149,10 @@ public:
   Fitting_options& dense_limit(std::size_t n) { dense_limit_ = n; return *this; }
   /// The most iterations (default 60).
   Fitting_options& max_iterations(std::size_t n) { max_iterations_ = n; return *this; }
-  /// Wall-time budget in seconds; 0 (default) means none.
+  /// Wall-time budget in seconds from the start of the fit; 0 (default) means none. Once the first
+  /// iteration has a function, the budget stops whatever phase is under way (a solve, a
+  /// measurement, a mesh check) at its next poll, and the fit returns its best finished iteration
+  /// (`stop_reason` "time_budget"). The first iteration always finishes.
   Fitting_options& time_budget(double s) { time_budget_ = s; return *this; }
   /// Distance of the off-surface constraints from the surface (default 0.01).
   Fitting_options& offset(double d) { offset_ = d; return *this; }

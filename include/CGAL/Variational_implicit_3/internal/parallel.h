@@ -2,9 +2,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
 // internal/ itself holds only what every part uses: parallel loops (this header), the thread limit
-// (thread_limit.h), the SIMD level (simd_level.h), the cancel flag (cancel_flag.h), the hash grid
-// of points (Point_hash_grid.h), the median split and the Morton order of point sets
-// (median_split.h, morton_order.h) and the topology of a triangle soup (Soup_topology.h). Its
+// (thread_limit.h), the SIMD level (simd_level.h), the cancel flag (cancel_flag.h) and the one
+// that also rises at a deadline (Deadline_flag.h), the hash grid of points (Point_hash_grid.h), the
+// median split and the Morton order of point sets (median_split.h, morton_order.h) and the
+// topology of a triangle soup (Soup_topology.h). Its
 // headers include nothing of the parts.
 //
 // A parallel loop over an index range with TBB when the build has it, serial otherwise. Each index

@@ -15,6 +15,7 @@
 #include <CGAL/Variational_implicit_3/exceptions.h>
 #include <CGAL/Variational_implicit_3/internal/Fitting/Surface_sampler.h>
 #include <CGAL/Variational_implicit_3/internal/Interpolant/cubic_kernel_sum.h>
+#include <CGAL/Variational_implicit_3/internal/Deadline_flag.h>
 #include <CGAL/Variational_implicit_3/internal/Point_hash_grid.h>
 #include <CGAL/Variational_implicit_3/internal/cancel_flag.h>
 
@@ -79,7 +80,8 @@ struct Fitting_context
   static constexpr double select_fraction = 0.7;
 
   Fitting_context(const Oracle& o, const Fitting_options& opts, Fitting_report& r)
-    : oracle(o), options(opts), report(r), start(Clock::now()), rng(opts.seed()), tol(opts.tolerance()), delta(opts.offset())
+    : oracle(o), options(opts), report(r), start(Clock::now()), rng(opts.seed()), tol(opts.tolerance()), delta(opts.offset()),
+      stop(opts.cancel_flag(), opts.time_budget() > 0, deadline(start, opts.time_budget()))
   {
     const CGAL::Bbox_3& b = oracle.bbox();
     origin = {{(b.xmin() + b.xmax()) / 2, (b.ymin() + b.ymax()) / 2, (b.zmin() + b.zmax()) / 2}};
@@ -124,13 +126,19 @@ struct Fitting_context
   /// (follow_rims), else away from them.
   bool sample_counts(const Vec3& u) const { return follow_rims || !near_rim(u); }
 
-  /// \throws Interrupted_error once the caller's cancel flag is raised.
-  void poll() const { throw_if_cancelled(options.cancel_flag()); }
+  /// \throws Interrupted_error once the caller's cancel flag is raised, or the time budget is
+  /// spent (after stop.arm()).
+  void poll() const { throw_if_cancelled(stop.flag()); }
   void phase(const char* name) const
   {
     if(options.phase_callback()) options.phase_callback()(name);
   }
   static double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+  static Clock::time_point deadline(Clock::time_point start, double budget)
+  {
+    const double at_most = 1e9;  // seconds: 30 years, well inside the clock's range
+    return start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>((std::min)(budget, at_most)));
+  }
 
   // The largest of `locations`, at most 10, each at least 2% of the diagonal from the others.
   std::vector<Fitting_error_location> spread_worst(std::vector<Fitting_error_location> locations) const
@@ -190,6 +198,8 @@ struct Fitting_context
   const Surface_sampler* sampler = nullptr;
   Point_hash_grid rim{rim_radius};  // points along the holes' rims (set_sampler())
   bool follow_rims = false;         // the input's samples count up to the rims, the volume over a hole is the cap's
+  // What the phases poll: the caller's cancel flag, and the time budget once the loop arms it.
+  Deadline_flag stop;
 };
 
 } // namespace internal

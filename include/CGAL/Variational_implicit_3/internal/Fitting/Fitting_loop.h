@@ -56,7 +56,7 @@ public:
                Zero_set_mesher mesher = Zero_set_mesher())
     : c_(oracle, options, report), mesher_(std::move(mesher)), selection_(c_), solver_(options.dense_limit())
   {
-    solver_.set_cancel_flag(options.cancel_flag());
+    solver_.set_cancel_flag(c_.stop.flag());
   }
 
   Cubic_rbf_model run()
@@ -145,6 +145,7 @@ public:
           report.surface_triangles.swap(check_->triangles());
         }
       }
+      c_.stop.arm();  // there is a function to return: the budget may now stop any phase
       if(options.model_callback()) options.model_callback()(fi, finished(model_of(f), m.max_error));
       // Every iteration is told, the converging one too (its answer then changes nothing).
       const bool go_on = !options.callback() || options.callback()(fi);
@@ -162,7 +163,7 @@ public:
       }
     } catch(const Interrupted_error&) {
       // The iteration under way is dropped; `best` and the report hold the last finished one's.
-      report.stop_reason = "interrupted";
+      report.stop_reason = c_.stop.deadline_passed() ? "time_budget" : "interrupted";
       if(best.size() == 0) {
         report.seconds_total = Context::seconds_since(c_.start);
         throw;

@@ -62,7 +62,7 @@ public:
     mesher_error_.clear();
     const auto t_mesh = Clock::now();
     try {
-      mesher_(model, points_, triangles_, c_.options.cancel_flag(), max_facets(model));
+      mesher_(model, points_, triangles_, c_.stop.flag(), max_facets(model));
     } catch(const Interrupted_error&) {
       report.seconds_mesh_check += Context::seconds_since(t_mesh);
       throw;
