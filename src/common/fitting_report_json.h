@@ -115,6 +115,9 @@ inline Json report_json(const CGAL::Variational_implicit_3::Fitting_report& r, c
                      {"checked_mesh", mesh->checked}};
   j["dropped_offsets"] = r.dropped_offsets;
   j["thin_pairs"] = r.thin_pairs;
+  Json thickened = Json::array();
+  for(const auto& p : r.thickened_places) thickened.push_back(point_json(p));
+  j["thickening"] = Json{{"pairs", r.thickened}, {"max_shift", r.max_thickening}, {"places", thickened}};
   j["inner_triangles"] = r.inner_triangles;
   j["worst"] = Json::array();
   for(const auto& w : r.worst) {

@@ -78,12 +78,14 @@ struct Fit_result
 
 py::tuple fit(const py::object& mesh, const py::object& faces, double tolerance, std::size_t max_centers,
               std::size_t max_iterations, double time_budget, double offset, unsigned long seed, int threads,
-              std::size_t dense_limit, bool mesh_check, const std::string& orientation, const py::object& callback)
+              std::size_t dense_limit, bool mesh_check, double thickening, const std::string& orientation,
+              const py::object& callback)
 {
   const auto start = std::chrono::steady_clock::now();
   VI::Fitting_options o;
   o.tolerance(tolerance).max_centers(max_centers).max_iterations(max_iterations).time_budget(time_budget).offset(offset);
-  o.seed(seed).threads(threads).dense_limit(dense_limit).mesh_check(mesh_check).oracle_options(oracle_options(orientation));
+  o.seed(seed).threads(threads).dense_limit(dense_limit).mesh_check(mesh_check).thickening(thickening);
+  o.oracle_options(oracle_options(orientation));
   VI::internal::check_fitting_options(o);  // refuse bad options before reading a large mesh
   std::atomic<bool> cancel{false};
   o.cancel_flag(&cancel);
@@ -155,6 +157,7 @@ void bind_fit(py::module_& m)
         py::arg("max_iterations") = defaults.max_iterations(), py::arg("time_budget") = defaults.time_budget(),
         py::arg("offset") = defaults.offset(), py::arg("seed") = defaults.seed(), py::arg("threads") = defaults.threads(),
         py::arg("dense_limit") = defaults.dense_limit(), py::arg("mesh_check") = defaults.mesh_check(),
+        py::arg("thickening") = defaults.thickening(),
         py::arg("orientation") = std::string(VI::to_string(defaults.oracle_options().orientation())),
         py::arg("callback") = py::none(),
         R"(Fits a variational implicit function to a mesh: fit(vertices, faces, ...) or fit(path, ...).
@@ -167,7 +170,8 @@ bounding-box diagonal, f < 0 inside, and f approximates the signed distance near
 
 Options (keywords): tolerance (1e-3), max_centers (50000), max_iterations (60), time_budget in seconds
 (0: none), offset (0.01 of the diagonal), seed (0), threads (0: all), dense_limit (16000),
-mesh_check (True: convergence is confirmed on the meshed zero set), orientation ("nesting",
+mesh_check (True: convergence is confirmed on the meshed zero set), thickening (0.4: how far, in
+tolerances, a sheet of a wall too thin for an offset may move outward to thicken it; 0: never), orientation ("nesting",
 "per-component", "global" or "as-given"), callback (called after every iteration with its figures, a
 dict as the report's "iterations" entries; returning False stops the fit with the best function so
 far; an exception it raises stops the fit and is raised).

@@ -143,7 +143,7 @@ void write_report(const std::string& path, const VI::Fitting_report& r, const ch
 int run(const std::vector<std::string>& args)
 {
   std::map<std::string, int> valued{{"-o", 1},        {"--tolerance", 1}, {"--max-centers", 1}, {"--max-iterations", 1}, {"--dense-limit", 1},
-                                    {"--time-budget", 1}, {"--offset", 1}, {"--seed", 1},       {"--threads", 1},
+                                    {"--time-budget", 1}, {"--offset", 1}, {"--seed", 1},       {"--threads", 1}, {"--thickening", 1},
                                     {"--report", 1},  {"--mesh", 1},      {"--montage", 1},
                                     {varimp::orientation_flag(), 1}};
   valued.insert(varimp::meshing_flags().begin(), varimp::meshing_flags().end());
@@ -168,7 +168,7 @@ int run(const std::vector<std::string>& args)
   if(max_centers <= 0 || max_iterations <= 0 || dense_limit < 0)
     throw varimp::Usage_error("--max-centers and --max-iterations must be positive, --dense-limit non-negative");
   o.max_centers(std::size_t(max_centers)).max_iterations(std::size_t(max_iterations)).dense_limit(std::size_t(dense_limit));
-  o.time_budget(a.real("--time-budget", 0)).offset(a.real("--offset", 0.01));
+  o.time_budget(a.real("--time-budget", 0)).offset(a.real("--offset", 0.01)).thickening(a.real("--thickening", o.thickening()));
   const long seed = a.integer("--seed", 0), threads = a.integer("--threads", 0);
   if(seed < 0 || threads < 0) throw varimp::Usage_error("--seed and --threads must not be negative");
   o.seed(static_cast<unsigned long>(seed)).threads(int(threads)).mesh_check(!a.has("--no-mesh-check"));
@@ -289,6 +289,9 @@ int run(const std::vector<std::string>& args)
   if(!quiet && mesh_written)
     std::cerr << "mesh: " << written.vertices << " vertices, " << written.faces << " faces, every vertex within "
               << written.max_distance << " of the diagonal of the input\n";
+  if(!quiet && report.thickened > 0)
+    std::cerr << "thickened: " << report.thickened << " places of walls thinner than the tolerance, each sheet moved outward by up to "
+              << report.max_thickening << " of the diagonal (in the error above) — see \"thickening\" in the report\n";
   const VI::Fitting_topology& topology = report.topology;
   if(!quiet && topology.kept && !*topology.kept) {
     std::cerr << "topology: the checked mesh has Euler characteristic " << topology.result_euler << ", components "
@@ -324,7 +327,7 @@ const varimp::Register_command reg("fit",
   {"  varimp fit MESH -o MODEL.vif [--tolerance REL] [--max-centers N] [--max-iterations K] [--time-budget SEC]\n"
    "             [--offset REL] [--seed S] [--threads T] [--require-convergence] [--report REPORT.json]\n"
    "             [--mesh OUT_MESH [--facet-distance REL] [--facet-size REL] [--angle DEG]] [--montage PICTURE.png]\n"
-   "             [--dense-limit N] [--no-mesh-check] [--orientation MODE] [--quiet]\n"
+   "             [--dense-limit N] [--no-mesh-check] [--thickening F] [--orientation MODE] [--quiet]\n"
    "      fit a variational implicit surface to a mesh (exit 3 with --require-convergence if not converged,\n"
    "      4 if the result encloses no volume, 130/143 after SIGINT/SIGTERM: the best function so far is\n"
    "      written, with its report and mesh; a second signal, a quarter second or more after the first,\n"
@@ -334,6 +337,8 @@ const varimp::Register_command reg("fit",
    "      confirmed on the meshed zero set, every vertex measured (--no-mesh-check: on samples only);\n"
    "      --mesh writes that mesh (or meshes again with the given criteria) and reports how far its\n"
    "      farthest vertex lies from the input, caps over holes included (report: \"mesh\".\"max_distance\");\n"
+   "      walls too thin for an offset are made thicker by moving each sheet outward by up to F\n"
+   "      tolerances (--thickening, default 0.4; 0: never; report: \"thickening\");\n"
    "      on a terminal a progress line shows the last iteration and the phase running, with its seconds\n"
    "      (--quiet: none, and no summary)\n" +
    std::string(varimp::orientation_help()),

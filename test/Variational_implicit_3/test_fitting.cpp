@@ -18,9 +18,11 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <iostream>
 #include <limits>
 #include <optional>
 #include <random>
+#include <string>
 #include <thread>
 
 using namespace varimp_test;
@@ -272,8 +274,9 @@ TEST(ConstraintSelection, WallsTooThinForAnOffsetGetPairsBesideTheSurface)
   const double t = 1e-3 * diagonal;
   const Oracle plate(box(Kernel::Point_3(-1, -1, -t / 2), Kernel::Point_3(1, 1, t / 2), 12));
   VI::Fitting_report r;
-  const Constraints_recorder c = seed_constraints(plate, VI::Fitting_options().tolerance(tol), r);
+  const Constraints_recorder c = seed_constraints(plate, VI::Fitting_options().tolerance(tol).thickening(0), r);
   EXPECT_GT(r.thin_pairs, 100u);  // most of the seed's 300 points lie on the plate's faces
+  EXPECT_EQ(r.thickened, 0u);
   std::size_t inside = 0;
   for(std::size_t i = 0; i < c.points.size(); ++i) {
     const Kernel::Point_3 p(c.points[i][0], c.points[i][1], c.points[i][2]);
@@ -294,6 +297,55 @@ TEST(ConstraintSelection, WallsTooThinForAnOffsetGetPairsBesideTheSurface)
   VI::Fitting_report thick;
   seed_constraints(Oracle(box(Kernel::Point_3(-1, -1, -1), Kernel::Point_3(1, 1, 1), 12)), VI::Fitting_options().tolerance(tol), thick);
   EXPECT_EQ(thick.thin_pairs, 0u);
+  EXPECT_EQ(thick.thickened, 0u);
+}
+
+// Thickening (the default): the wall's sheets move apart, so every constraint near the plate's
+// faces is valued as if the plate were thicker, by the same amount (the plate is as thin
+// everywhere), within `thickening()` tolerances and half its thickness. A gap as thin between two
+// slabs gets its pairs but stays as wide: nothing there moves.
+TEST(ConstraintSelection, ThinWallsAreThickenedAndThinGapsLeftAsWide)
+{
+  const double tol = 2e-3, diagonal = std::sqrt(8.0);
+  const double t = 1e-3 * diagonal, most = 0.4 * tol * diagonal;
+  // Each constraint's value less the exact signed distance, over the plate's faces (away from the rim).
+  const auto moves = [&](const Oracle& o, const Constraints_recorder& c, double z) {
+    std::vector<double> out;
+    for(std::size_t i = 0; i < c.points.size(); ++i) {
+      const Kernel::Point_3 p(c.points[i][0], c.points[i][1], c.points[i][2]);
+      if(std::abs(p.x()) > 1 - 2 * t || std::abs(p.y()) > 1 - 2 * t || std::abs(p.z() - z) > 2 * t) continue;
+      out.push_back(c.values[i] - CGAL::to_double(o.signed_distance(p)));
+    }
+    return out;
+  };
+  const Oracle plate(box(Kernel::Point_3(-1, -1, -t / 2), Kernel::Point_3(1, 1, t / 2), 12));
+  VI::Fitting_report r;
+  const std::vector<double> wall = moves(plate, seed_constraints(plate, VI::Fitting_options().tolerance(tol), r), 0);
+  EXPECT_GT(r.thickened, 100u);
+  EXPECT_LE(r.thickened, r.thin_pairs);
+  EXPECT_GT(r.max_thickening, 0);
+  EXPECT_LE(r.max_thickening * r.diagonal, most * (1 + 1e-9));
+  EXPECT_FALSE(r.thickened_places.empty());
+  ASSERT_GT(wall.size(), 100u);
+  const double shift = *std::min_element(wall.begin(), wall.end());
+  EXPECT_LT(shift, -0.25 * t) << "the wall is made thicker";
+  EXPECT_GE(shift, -(std::min)(most, t / 2) * (1 + 1e-9));
+  std::size_t moved = 0;
+  for(double m : wall) {
+    EXPECT_TRUE(std::abs(m) < 1e-9 * diagonal || std::abs(m - shift) < 1e-9 * diagonal) << m;
+    moved += std::abs(m - shift) < 1e-9 * diagonal;
+  }
+  EXPECT_GT(moved, 100u);
+  // Two slabs a plate's thickness apart: the gap between them.
+  const Soup lower = box(Kernel::Point_3(-1, -1, -0.5 - t / 2), Kernel::Point_3(1, 1, -t / 2), 12);
+  const Soup upper = box(Kernel::Point_3(-1, -1, t / 2), Kernel::Point_3(1, 1, 0.5 + t / 2), 12);
+  const Oracle slabs(merged(lower, upper));
+  VI::Fitting_report g;
+  const std::vector<double> gap = moves(slabs, seed_constraints(slabs, VI::Fitting_options().tolerance(tol), g), 0);
+  EXPECT_GT(g.thin_pairs, 20u);
+  EXPECT_EQ(g.thickened, 0u);
+  ASSERT_FALSE(gap.empty());
+  for(double m : gap) EXPECT_NEAR(m, 0, 1e-9 * diagonal) << "a constraint in the gap moved";
 }
 
 // A fit stopped short is judged on the mesh it returns, both ways: its error is at least every
@@ -761,6 +813,10 @@ TEST(FittingBadInput, OptionsOutOfRange)
   EXPECT_THROW(fit(s, VI::Fitting_options().tolerance(0), r), VI::Invalid_input_error);
   EXPECT_THROW(fit(s, VI::Fitting_options().tolerance(-1), r), VI::Invalid_input_error);
   EXPECT_THROW(fit(s, VI::Fitting_options().offset(0), r), VI::Invalid_input_error);
+  EXPECT_THROW(fit(s, VI::Fitting_options().thickening(-0.1), r), VI::Invalid_input_error);
+  EXPECT_THROW(fit(s, VI::Fitting_options().thickening(1), r), VI::Invalid_input_error);
+  EXPECT_THROW(fit(s, VI::Fitting_options().thickening(std::nan("")), r), VI::Invalid_input_error);
+  EXPECT_THROW(fit(s, VI::Fitting_options().time_budget(-1), r), VI::Invalid_input_error);
   EXPECT_THROW(fit(s, VI::Fitting_options().max_centers(3), r), VI::Invalid_input_error);
   try {
     fit(s, VI::Fitting_options().max_centers(10000000), r);
@@ -871,27 +927,44 @@ TEST(FittingRealMesh, SpotConvergesAndKeepsItsTopology)
 // must keep this test passing on the mesh users get: the checked mesh is Surface_mesher's default
 // mesh today; a check that meshes otherwise must mesh f here with mesh_implicit_surface() (a grid
 // check at 4x the tolerance passed its own mesh while Surface_mesher's had Euler -12, measured).
+// A fit's path depends on its random draws and on the CPU's SIMD width (the rounding of its sums,
+// which 40 rounds later changes a selection), and where the checks keep finding handles it stops
+// short: two of the seeds 0, 1, 2 must converge, and every converged fit must return what
+// convergence promises (its mesh closed, of the input's genus, within the tolerance). Measured on
+// Zen 3 before thin pairs: one seed of three converged (the others stopped at Euler 0); with them,
+// three of three.
 TEST(FittingRealMesh, CheburashkaMeshCheckKeepsTheGenus)
 {
   const std::string path = shared_mesh("cheburashka.obj");
-  if(const std::string why = skip_reason(path, "a 40-second fit"); !why.empty()) GTEST_SKIP() << why;
+  if(const std::string why = skip_reason(path, "two or three 40-second fits"); !why.empty()) GTEST_SKIP() << why;
   const Soup s = VI::read_triangle_soup<Kernel>(path);
-  VI::Fitting_report r;
-  fit(s, VI::Fitting_options(), r);
-  ASSERT_TRUE(r.converged) << r.stop_reason << " " << r.max_error;
-  expect_zero_set_measured_when_it_counts(r, 1e-3);  // its long tail leaves them out (2026-12: 16 of 42 iterations)
-  ASSERT_FALSE(r.surface_points.empty());
-  Mesh m;  // the checked mesh, as `varimp fit --mesh` writes it
-  std::vector<Mesh::Vertex_index> v;
-  for(const auto& p : r.surface_points) v.push_back(m.add_vertex(Kernel::Point_3(p[0], p[1], p[2])));
-  for(const auto& t : r.surface_triangles) m.add_face(v[t[0]], v[t[1]], v[t[2]]);
-  EXPECT_TRUE(CGAL::is_closed(m));
-  EXPECT_EQ(components(m), 1u);
-  EXPECT_EQ(euler(m), 2) << "cheburashka has genus 0";
   const Oracle truth(s);
-  double worst = 0;
-  for(auto x : m.vertices()) worst = std::max(worst, CGAL::to_double(truth.distance(m.point(x))) / r.diagonal);
-  EXPECT_LE(worst, 1e-3 * 1.0001);  // mesh -> input; input -> zero set is in r.max_error (converged)
+  const unsigned long seeds = 3;
+  std::size_t converged = 0;
+  for(unsigned long seed = 0; seed < seeds && converged < 2 && converged + (seeds - seed) >= 2; ++seed) {
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    VI::Fitting_report r;
+    fit(s, VI::Fitting_options().seed(seed), r);
+    if(!r.converged) {
+      std::cout << "[   INFO   ] seed " << seed << " stopped short: " << r.stop_reason << ", " << r.max_error
+                << ", Euler " << r.topology.result_euler << "\n";
+      continue;
+    }
+    ++converged;
+    expect_zero_set_measured_when_it_counts(r, 1e-3);  // its long tail leaves them out (2026-12: 16 of 42 iterations)
+    ASSERT_FALSE(r.surface_points.empty());
+    Mesh m;  // the checked mesh, as `varimp fit --mesh` writes it
+    std::vector<Mesh::Vertex_index> v;
+    for(const auto& p : r.surface_points) v.push_back(m.add_vertex(Kernel::Point_3(p[0], p[1], p[2])));
+    for(const auto& t : r.surface_triangles) m.add_face(v[t[0]], v[t[1]], v[t[2]]);
+    EXPECT_TRUE(CGAL::is_closed(m));
+    EXPECT_EQ(components(m), 1u);
+    EXPECT_EQ(euler(m), 2) << "cheburashka has genus 0";
+    double worst = 0;
+    for(auto x : m.vertices()) worst = std::max(worst, CGAL::to_double(truth.distance(m.point(x))) / r.diagonal);
+    EXPECT_LE(worst, 1e-3 * 1.0001);  // mesh -> input; input -> zero set is in r.max_error (converged)
+  }
+  EXPECT_GE(converged, 2u) << "of seeds 0, 1, 2";
 }
 
 // A fit that needs more centres than the dense solver's limit (16,000): spot at 4e-4 of the diagonal

@@ -112,6 +112,9 @@ struct Fitting_report
   std::vector<Fitting_error_location> worst;  ///< the result's largest errors (up to 10, apart), worst first
   std::size_t dropped_offsets = 0;           ///< off-surface constraints dropped (could not be placed even after shrinking)
   std::size_t thin_pairs = 0;                ///< pairs of constraints beside surface points where a wall or gap is too thin for an offset
+  std::size_t thickened = 0;                 ///< of those, the pairs whose sheet was moved to make a wall thicker (`Fitting_options::thickening()`)
+  double max_thickening = 0;                 ///< the farthest a sheet was moved, as a fraction of the diagonal (0: none)
+  std::vector<std::array<double, 3>> thickened_places; ///< up to 10 places where a sheet was moved, at least 2% of the diagonal apart
   std::size_t inner_triangles = 0;           ///< input triangles with the inside on both sides (sheets within a self-intersecting or overlapping input), not followed
   bool lu_fallback = false;                  ///< the solver fell back from Cholesky to LU
   double seconds_oracle = 0;                 ///< building the oracle and querying it
@@ -156,6 +159,16 @@ public:
   Fitting_options& time_budget(double s) { time_budget_ = s; return *this; }
   /// Distance of the off-surface constraints from the surface (default 0.01).
   Fitting_options& offset(double d) { offset_ = d; return *this; }
+  /// How far a sheet of the input may move to make a wall thinner than the tolerance easier to
+  /// follow, as a fraction of the tolerance (default 0.4; 0 keeps every sheet where it is). Where a
+  /// wall is too thin for an off-surface constraint, each of its sheets moves outward by up to this
+  /// and up to half the wall's thickness, so that the function holds a thicker wall: an r^3 sum
+  /// keeps a wall whole between its constraints only if the wall is not too thin for their spacing,
+  /// and walls far thinner than the tolerance would need more centres than any cap. The moved sheet
+  /// is measured as any other (its distance to the input is part of the reported error, which must
+  /// still be within the tolerance to converge); the report counts the moves and gives places
+  /// (`Fitting_report::thickened`). Gaps are left as wide as they are.
+  Fitting_options& thickening(double f) { thickening_ = f; return *this; }
   /// The oracle's options (orientation handling, winding-number accuracy) when
   /// `make_variational_implicit()` builds the oracle from a mesh; the overload that takes an oracle
   /// uses that oracle's own. Default `Mesh_oracle_options()`.
@@ -218,6 +231,7 @@ public:
   std::size_t max_iterations() const { return max_iterations_; } ///< see the setter
   double time_budget() const { return time_budget_; }            ///< see the setter
   double offset() const { return offset_; }                      ///< see the setter
+  double thickening() const { return thickening_; }              ///< see the setter
   unsigned long seed() const { return seed_; }                   ///< see the setter
   int threads() const { return threads_; }                       ///< see the setter
   const Callback& callback() const { return callback_; }         ///< see the setter
@@ -231,6 +245,7 @@ private:
   std::size_t max_iterations_ = 60;
   double time_budget_ = 0;
   double offset_ = 0.01;
+  double thickening_ = 0.4;
   unsigned long seed_ = 0;
   int threads_ = 0;
   bool mesh_check_ = true;

@@ -6,8 +6,9 @@
 // zero-set points with their exact signed distances, surface samples with value 0 (and an offset
 // where |grad f| strays from 1), the topology check's probes — kept apart so that one bulge does
 // not take a whole batch. Where a wall or gap is too thin for an offset, a surface point gets a
-// pair of constraints close beside it instead (add_thin_pairs()). New constraints wait here until
-// the solver takes them (take_pending()).
+// pair of constraints close beside it instead, and a wall is made thicker by moving the point's
+// sheet outward by up to a fraction of the tolerance (add_thin_pairs()). New constraints
+// wait here until the solver takes them (take_pending()).
 
 #ifndef CGAL_VARIATIONAL_IMPLICIT_3_INTERNAL_CONSTRAINT_SELECTION_H
 #define CGAL_VARIATIONAL_IMPLICIT_3_INTERNAL_CONSTRAINT_SELECTION_H
@@ -47,16 +48,17 @@ public:
     const std::vector<Surface_sample> creases = c_.sampler->crease_samples(3 * k, c_.rng);
     pool.insert(pool.end(), creases.begin(), creases.end());
     const std::vector<Surface_sample> seeds = Surface_sampler::farthest_point_subset(pool, k);
-    for(const Surface_sample& s : seeds) add_constraint(s.p, 0.0);
     std::vector<Surface_sample> both;
     std::vector<int> sides;
+    std::vector<std::size_t> surface;
     for(const Surface_sample& s : seeds) {
-      both.push_back(s);
+      surface.insert(surface.end(), 2, pending_points_.size());
+      add_constraint(s.p, 0.0);
+      both.insert(both.end(), 2, s);
       sides.push_back(+1);
-      both.push_back(s);
       sides.push_back(-1);
     }
-    add_offsets(both, sides, c_.options.max_centers());
+    add_offsets(both, sides, surface, c_.options.max_centers());
   }
 
   /// Adds the worst points of `m` (a measurement of a function of `centers` centres) as constraints;
@@ -80,10 +82,12 @@ public:
   }
 
 private:
+  // A constraint of value `value` (f's wanted value for the input as it is), moved with the sheets
+  // of the thin part it lies in, if any (thickening_at()).
   void add_constraint(const Vec3& p, double value, bool topology = false)
   {
     pending_points_.push_back(p);
-    pending_values_.push_back(value);
+    pending_values_.push_back(value + thickening_at(p));
     (topology ? topology_grid_ : constraints_grid_).insert(p);
   }
 
@@ -95,6 +99,30 @@ private:
   {
     return !constraints_grid_.has_point_within(p, spacing) && !topology_grid_.has_point_within(p, c_.tol / 16) &&
            !thin_grid_.has_point_within(p, c_.tol / 16);
+  }
+
+  // What thickening adds to f's wanted value at p: that of the nearest thin pair's surface point
+  // within half a tolerance (negative in a wall made thicker), else 0.
+  double thickening_at(const Vec3& p) const
+  {
+    const std::size_t id = thin_grid_.closest_within(p, c_.tol / 2);
+    return id == Point_hash_grid::none ? 0.0 : thin_values_[id];
+  }
+
+  // What thickening adds at a thin pair's surface point on `side` (-1: a wall behind it, +1: a gap
+  // in front), where the part is about 3d thick (between 2d and 4d, add_thin_pairs()): a wall's
+  // sheets move outward so that it would be twice the tolerance thick, each by at most half the
+  // wall's thickness and `Fitting_options::thickening()` tolerances. Moving a sheet by s puts f's
+  // zero s away from it, an error of s that the measurement counts as any other. Its distance is
+  // first-order (|f| / |grad f|), and f flattens between two close zeros: with s up to half the
+  // thickness it overstates s by about 1.5x at most (f a parabola across the wall). Gaps are not
+  // widened: moved 0.4 tolerances apart across gaps a quarter tolerance wide (horse's hind legs),
+  // their sheets measured 3.9 tolerances off, and the fit chased that error for 60 rounds.
+  double thickening_value(double d, int side) const
+  {
+    if(side > 0) return 0;
+    const double most = (std::min)(c_.options.thickening() * c_.tol, 1.5 * d);
+    return -std::clamp((2 * c_.tol - 3 * d) / 2, 0.0, most);
   }
 
   // The offset point p + side * d * n of each sample in `todo`, its distance to the input, whether
@@ -137,8 +165,10 @@ private:
   // pair alone: where an offset fits, sample i gets nothing. A pair takes two centres where an
   // offset took one, and a probe's none were counted: pairs stop where the constraints pending
   // would outgrow `room` (the centre cap less the centres solved).
-  void add_offsets(const std::vector<Surface_sample>& samples, const std::vector<int>& sides, std::size_t room,
-                   const std::vector<char>& thin_only = {})
+  // `surface[i]`: where sample i's own constraint (value 0) waits in the pending list, for
+  // thickening to move it.
+  void add_offsets(const std::vector<Surface_sample>& samples, const std::vector<int>& sides,
+                   const std::vector<std::size_t>& surface, std::size_t room, const std::vector<char>& thin_only = {})
   {
     std::vector<std::size_t> todo(samples.size());
     std::iota(todo.begin(), todo.end(), std::size_t(0));
@@ -162,7 +192,7 @@ private:
     }
     std::vector<std::size_t> thin, dropped;
     for(std::size_t i : todo) (!fitted[i] && crossed[i] ? thin : dropped).push_back(i);
-    const std::vector<std::size_t> too_thin = add_thin_pairs(samples, sides, std::move(thin), d, room);
+    const std::vector<std::size_t> too_thin = add_thin_pairs(samples, sides, surface, std::move(thin), d, room);
     dropped.insert(dropped.end(), too_thin.begin(), too_thin.end());
     c_.report.dropped_offsets += std::count_if(dropped.begin(), dropped.end(), [&](std::size_t i) {
       return thin_only.empty() || !thin_only[i];  // a probe for a thin pair is no offset dropped
@@ -180,10 +210,14 @@ private:
   // conditioning grows as a pair closes. So a pair stays at least tol/16 from its surface point:
   // on horse, pairs allowed down to tol/512 (at its needles' tips the wall's thickness goes to 0)
   // broke the dense solver's Cholesky factorization, whose LU fallback then took 14 s a round,
-  // four times the fit. Pairs keep a quarter tolerance apart. Returns the samples too thin for an
-  // offset of tol/8.
+  // four times the fit. Pairs keep a quarter tolerance apart.
+  // Thickening: a thin wall's sheets move apart (thickening_value(); the surface constraint and
+  // the pair get the same added value, and so do later constraints near it, thickening_at()), so
+  // that the wall the function must hold is thicker than the input's. Returns the samples too thin
+  // for an offset of tol/8.
   std::vector<std::size_t> add_thin_pairs(const std::vector<Surface_sample>& samples, const std::vector<int>& sides,
-                                          std::vector<std::size_t> todo, double d, std::size_t room)
+                                          const std::vector<std::size_t>& surface, std::vector<std::size_t> todo,
+                                          double d, std::size_t room)
   {
     for(; d >= c_.tol / 8 && !todo.empty(); d /= 2) {
       const std::vector<Offset> offsets = offsets_at(samples, sides, todo, d);
@@ -191,18 +225,45 @@ private:
       for(std::size_t k = 0; k < todo.size(); ++k) {
         const std::size_t i = todo[k];
         if(!offsets[k].fits || pending_points_.size() + 2 > room) { retry.push_back(i); continue; }
-        if(thin_grid_.has_point_within(samples[i].p, c_.tol / 4)) continue;
+        const Vec3& p = samples[i].p;
+        const std::size_t near = thin_grid_.closest_within(p, c_.tol / 4);
+        if(near != Point_hash_grid::none) {  // one pair a quarter tolerance: move with its sheet
+          pending_values_[surface[i]] = thin_values_[near];
+          continue;
+        }
+        // A sheet moves as one: a thin part's earlier pairs within half a tolerance decide.
+        const bool met = thin_grid_.closest_within(p, c_.tol / 2) != Point_hash_grid::none;
+        const double moved = met ? thickening_at(p) : thickening_value(d, sides[i]);
         const double e = d / 2;
-        thin_grid_.insert(samples[i].p);
-        pending_points_.push_back(add_scaled(samples[i].p, e, samples[i].n));
-        pending_values_.push_back(e);
-        pending_points_.push_back(add_scaled(samples[i].p, -e, samples[i].n));
-        pending_values_.push_back(-e);
+        thin_grid_.insert(p, thin_values_.size());
+        thin_values_.push_back(moved);
+        pending_values_[surface[i]] = moved;
+        pending_points_.push_back(add_scaled(p, e, samples[i].n));
+        pending_values_.push_back(e + moved);
+        pending_points_.push_back(add_scaled(p, -e, samples[i].n));
+        pending_values_.push_back(-e + moved);
         ++c_.report.thin_pairs;
+        record_thickening(p, moved);
       }
       todo.swap(retry);
     }
     return todo;
+  }
+
+  // The report's account of thickening: how many pairs moved their sheet, by how much at most, and
+  // up to ten places at least 2% of the diagonal apart.
+  void record_thickening(const Vec3& p, double value)
+  {
+    if(value == 0) return;
+    Fitting_report& r = c_.report;
+    ++r.thickened;
+    r.max_thickening = (std::max)(r.max_thickening, std::abs(value));
+    const std::array<double, 3> q = Context::to_array(c_.user(p));
+    const double apart = 0.02 * c_.diagonal;
+    if(r.thickened_places.size() < 10 &&
+       std::none_of(r.thickened_places.begin(), r.thickened_places.end(),
+                    [&](const std::array<double, 3>& o) { return squared_distance(o, q) < apart * apart; }))
+      r.thickened_places.push_back(q);
   }
 
   bool select(const Measurement& m, std::size_t centers, double min_spacing)
@@ -219,10 +280,12 @@ private:
     std::size_t added = add_topology_constraints(m, budget);
     std::vector<Surface_sample> offset_at;
     std::vector<int> offset_side;
+    std::vector<std::size_t> offset_surface;
     std::vector<char> offset_thin_only;
-    auto ask_offset = [&](const Candidate& c, int side, bool thin_only) {
+    auto ask_offset = [&](const Candidate& c, int side, bool thin_only) {  // c's surface constraint: the last pending
       offset_at.push_back(Surface_sample{c.p, c.n});
       offset_side.push_back(side);
+      offset_surface.push_back(pending_points_.size() - 1);
       offset_thin_only.push_back(thin_only);
     };
     std::vector<char> taken(m.surface.size(), 0);
@@ -274,7 +337,7 @@ private:
       if(added >= budget / 2 || radius <= tol) break;
     }
     const auto t_oracle = Clock::now();
-    add_offsets(offset_at, offset_side, room, offset_thin_only);
+    add_offsets(offset_at, offset_side, offset_surface, room, offset_thin_only);
     c_.report.seconds_oracle += Context::seconds_since(t_oracle);
     return !pending_points_.empty();
   }
@@ -303,7 +366,8 @@ private:
   Context& c_;
   Point_hash_grid constraints_grid_;
   Point_hash_grid topology_grid_;  // the topology constraints (add_topology_constraints())
-  Point_hash_grid thin_grid_;      // the surface points given thin pairs (add_thin_pairs())
+  Point_hash_grid thin_grid_;      // the surface points given thin pairs (add_thin_pairs()), by index in thin_values_
+  std::vector<double> thin_values_;  // what thickening adds at each of them
   std::vector<Vec3> pending_points_;
   std::vector<double> pending_values_;
 };

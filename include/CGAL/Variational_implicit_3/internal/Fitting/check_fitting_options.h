@@ -46,6 +46,7 @@ inline void check_fitting_options(const Fitting_options& o, std::size_t faces = 
   auto bad = [](const std::string& m) { throw Invalid_input_error(m); };
   if(!(o.tolerance() > 0 && o.tolerance() < 0.5)) bad("the tolerance must lie in (0, 0.5) (a fraction of the diagonal)");
   if(!(o.offset() > 0 && o.offset() <= 0.25)) bad("the offset must lie in (0, 0.25] (a fraction of the diagonal)");
+  if(!(o.thickening() >= 0 && o.thickening() < 1)) bad("the thickening must lie in [0, 1) (a fraction of the tolerance)");
   if(o.max_centers() < 40) bad("the centre cap must be at least 40");
   if(o.max_iterations() < 1) bad("at least one iteration is needed");
   if(!(o.time_budget() >= 0) || !std::isfinite(o.time_budget())) bad("the time budget must be a non-negative number of seconds");
