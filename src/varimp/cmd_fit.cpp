@@ -290,7 +290,7 @@ int run(const std::vector<std::string>& args)
     std::cerr << "mesh: " << written.vertices << " vertices, " << written.faces << " faces, every vertex within "
               << written.max_distance << " of the diagonal of the input\n";
   if(!quiet && report.thickened > 0)
-    std::cerr << "thickened: " << report.thickened << " places of walls thinner than the tolerance, each sheet moved outward by up to "
+    std::cerr << "thickened: walls thinner than the tolerance at " << report.thickened << " surface points, their sheets moved outward by up to "
               << report.max_thickening << " of the diagonal (in the error above) — see \"thickening\" in the report\n";
   const VI::Fitting_topology& topology = report.topology;
   if(!quiet && topology.kept && !*topology.kept) {
