@@ -5,8 +5,7 @@
 // (thread_limit.h), the SIMD level (simd_level.h), the cancel flag (cancel_flag.h) and the one
 // that also rises at a deadline (Deadline_flag.h), the hash grid of points (Point_hash_grid.h), the
 // median split and the Morton order of point sets (median_split.h, morton_order.h) and the
-// topology of a triangle soup (Soup_topology.h). Its
-// headers include nothing of the parts.
+// topology of a triangle soup (Soup_topology.h). Its headers include nothing of the parts.
 //
 // A parallel loop over an index range with TBB when the build has it, serial otherwise. Each index
 // is processed exactly once and results must not depend on the order, so answers are the same for

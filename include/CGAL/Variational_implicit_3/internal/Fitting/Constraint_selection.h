@@ -232,8 +232,8 @@ private:
           continue;
         }
         // A sheet moves as one: a thin part's earlier pairs within half a tolerance decide.
-        const bool met = thin_grid_.closest_within(p, c_.tol / 2) != Point_hash_grid::none;
-        const double moved = met ? thickening_at(p) : thickening_value(d, sides[i]);
+        const std::size_t earlier = thin_grid_.closest_within(p, c_.tol / 2);
+        const double moved = earlier != Point_hash_grid::none ? thin_values_[earlier] : thickening_value(d, sides[i]);
         const double e = d / 2;
         thin_grid_.insert(p, thin_values_.size());
         thin_values_.push_back(moved);
@@ -259,10 +259,8 @@ private:
     ++r.thickened;
     r.max_thickening = (std::max)(r.max_thickening, std::abs(value));
     const std::array<double, 3> q = Context::to_array(c_.user(p));
-    const double apart = 0.02 * c_.diagonal;
     if(r.thickened_places.size() < 10 &&
-       std::none_of(r.thickened_places.begin(), r.thickened_places.end(),
-                    [&](const std::array<double, 3>& o) { return squared_distance(o, q) < apart * apart; }))
+       std::all_of(r.thickened_places.begin(), r.thickened_places.end(), [&](const std::array<double, 3>& o) { return c_.apart(o, q); }))
       r.thickened_places.push_back(q);
   }
 

@@ -140,6 +140,12 @@ struct Fitting_context
     return start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>((std::min)(budget, at_most)));
   }
 
+  /// Whether two places the report lists (user coordinates) are at least 2% of the diagonal apart.
+  bool apart(const std::array<double, 3>& a, const std::array<double, 3>& b) const
+  {
+    return squared_distance(a, b) > 4e-4 * diagonal * diagonal;
+  }
+
   // The largest of `locations`, at most 10, each at least 2% of the diagonal from the others.
   std::vector<Fitting_error_location> spread_worst(std::vector<Fitting_error_location> locations) const
   {
@@ -147,10 +153,8 @@ struct Fitting_context
     std::vector<Fitting_error_location> out;
     for(const Fitting_error_location& l : locations) {
       if(out.size() >= 10) break;
-      bool apart = true;
-      for(const auto& o : out)
-        apart = apart && squared_distance(o.point, l.point) > 4e-4 * diagonal * diagonal;
-      if(apart) out.push_back(l);
+      if(std::all_of(out.begin(), out.end(), [&](const Fitting_error_location& o) { return apart(o.point, l.point); }))
+        out.push_back(l);
     }
     return out;
   }
