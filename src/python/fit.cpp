@@ -169,7 +169,7 @@ an AABB-tree / winding-number oracle): the zero set follows the surface within `
 bounding-box diagonal, f < 0 inside, and f approximates the signed distance near the surface.
 
 Options (keywords): tolerance (1e-3), max_centers (50000), max_iterations (60), time_budget in seconds
-(0: none), offset (0.01 of the diagonal), seed (0), threads (0: all), dense_limit (16000),
+(0: none), offset (0.01 of the diagonal), seed (0), threads (0: all), dense_limit (16000 to 32000 by the machine's memory),
 mesh_check (True: convergence is confirmed on the meshed zero set), thickening (0.4: how far, in
 tolerances, a sheet of a wall too thin for an offset may move outward to thicken it; 0: never), orientation ("nesting",
 "per-component", "global" or "as-given"), callback (called after every iteration with its figures, a

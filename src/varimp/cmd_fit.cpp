@@ -333,8 +333,10 @@ const varimp::Register_command reg("fit",
    "      written, with its report and mesh; a second signal, a quarter second or more after the first,\n"
    "      ends it at once); every output is checked before the work starts;\n"
    "      defaults: tolerance 1e-3, max-centers 50000, max-iterations 60, offset 0.01; up to dense-limit\n"
-   "      (16000) centres the solve is dense, beyond it iterative (O(centres) memory); convergence is\n"
-   "      confirmed on the meshed zero set, every vertex measured (--no-mesh-check: on samples only);\n"
+   "      centres (by the machine's memory, 16000 to 32000: " + std::to_string(VI::Fitting_options().dense_limit()) +
+   " here) the solve is dense, beyond it\n"
+   "      iterative (O(centres) memory); convergence is confirmed on the meshed zero set, every vertex\n"
+   "      measured (--no-mesh-check: on samples only);\n"
    "      --mesh writes that mesh (or meshes again with the given criteria) and reports how far its\n"
    "      farthest vertex lies from the input, caps over holes included (report: \"mesh\".\"max_distance\");\n"
    "      walls too thin for an offset are made thicker by moving each sheet outward by up to F\n"

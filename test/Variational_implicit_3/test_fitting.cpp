@@ -837,6 +837,28 @@ TEST(FittingBadInput, OptionsOutOfRange)
   EXPECT_NO_THROW(VI::internal::check_fitting_options(VI::Fitting_options(), std::size_t(memory / 7200)));
 }
 
+// The fit's default dense limit follows the machine's memory: its factor's bound is at most two
+// fifths of it, within [16,000, 32,000], and the memory check accepts the default fit.
+TEST(Fitting, DefaultDenseLimitFollowsTheMemory)
+{
+  using VI::internal::dense_limit_for_memory;
+  EXPECT_EQ(dense_limit_for_memory(0), 16000u);  // unknown
+  EXPECT_EQ(dense_limit_for_memory(8e9), 16000u);
+  EXPECT_EQ(dense_limit_for_memory(25.28e9), 28100u);
+  EXPECT_EQ(dense_limit_for_memory(1e15), 32000u);
+  std::size_t last = 0;
+  for(double gb = 8.5; gb <= 32.5; gb += 0.5) {
+    const std::size_t n = dense_limit_for_memory(gb * 1e9);
+    EXPECT_GE(n, last) << gb << " GB";
+    EXPECT_LE(VI::internal::Cubic_rbf_solver::bytes_for(n, n), 0.4 * gb * 1e9) << gb << " GB";
+    EXPECT_GT(VI::internal::Cubic_rbf_solver::bytes_for(n + 100, n + 100), 0.4 * gb * 1e9) << gb << " GB";
+    last = n;
+  }
+  const double memory = VI::internal::physical_memory_bytes();
+  EXPECT_EQ(VI::Fitting_options().dense_limit(), dense_limit_for_memory(memory));
+  EXPECT_NO_THROW(VI::internal::check_fitting_options(VI::Fitting_options()));
+}
+
 // A failed mesher (Surface_mesher raised an assertion on a mesh far from the origin, which
 // mesh_implicit_surface() turns into Numerical_error, and the fit ended with neither model nor
 // report) ends the fit with its best function and says why, once.
@@ -967,8 +989,9 @@ TEST(FittingRealMesh, CheburashkaMeshCheckKeepsTheGenus)
   EXPECT_GE(converged, 2u) << "of seeds 0, 1, 2";
 }
 
-// A fit that needs more centres than the dense solver's limit (16,000): spot at 4e-4 of the diagonal
-// took about 20,000 (measured), the last iterations solved iteratively.
+// A fit that needs more centres than the dense solver's limit (16,000 here, whatever the machine's
+// default): spot at 4e-4 of the diagonal took about 20,000 (measured), the last iterations solved
+// iteratively.
 TEST(FittingRealMesh, SpotBeyondTheDenseLimitConverges)
 {
   const std::string path = shared_mesh("spot.obj");
@@ -978,9 +1001,9 @@ TEST(FittingRealMesh, SpotBeyondTheDenseLimitConverges)
   const double tol = 4e-4;
   // The solver is under test here: without the mesh check (tested above), which at this tolerance
   // meshes 20,000 centres finely (measured: 232 s with it, 74 s without).
-  const Function f = fit(s, VI::Fitting_options().tolerance(tol).mesh_check(false), r);
+  const Function f = fit(s, VI::Fitting_options().tolerance(tol).mesh_check(false).dense_limit(16000), r);
   EXPECT_TRUE(r.converged) << r.stop_reason << " " << r.max_error;
-  EXPECT_GT(r.centers, VI::Fitting_options().dense_limit());
+  EXPECT_GT(r.centers, 16000u);
   ASSERT_FALSE(r.iterations.empty());
   EXPECT_GT(r.iterations.back().solver_iterations, 0u);
   EXPECT_LT(r.iterations.back().interpolation_residual, 1e-7);

@@ -291,7 +291,7 @@ TEST(IterativeSolver, MemoryGrowsLinearly)
   EXPECT_LT(b, 4.2 * a);
   EXPECT_LT(b, 2e9);  // the goal: 200k centres in at most 2 GB
   // The combined solver: the dense factor bounds small fits, the iterative one large fits.
-  EXPECT_EQ(Cubic_rbf_solver::bytes_for(4000, 8000), Dense_cubic_rbf_solver::bytes_for(4000) * 1.6);
+  EXPECT_DOUBLE_EQ(Cubic_rbf_solver::bytes_for(4000, 8000), Dense_cubic_rbf_solver::bytes_for(4000) * 1.6);
   EXPECT_LT(Cubic_rbf_solver::bytes_for(200000, 8000), 2e9);
 }
 

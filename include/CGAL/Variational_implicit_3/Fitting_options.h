@@ -8,6 +8,7 @@
 
 #include <CGAL/Variational_implicit_3/Cubic_rbf_model.h>
 #include <CGAL/Variational_implicit_3/Mesh_oracle_options.h>
+#include <CGAL/Variational_implicit_3/internal/dense_limit_for_memory.h>
 #include <CGAL/Variational_implicit_3/read_triangle_soup.h>
 
 #include <array>
@@ -145,10 +146,14 @@ public:
   /// Target maximum distance between the input surface and the zero set (default 1e-3).
   Fitting_options& tolerance(double t) { tolerance_ = t; return *this; }
   /// The most centres the fit may use (default 50,000). Memory peaks with the dense factor at
-  /// `dense_limit()` (about 2 GB at 16,000); the iterative solve beyond needs about 0.55 GB at 50,000.
+  /// `dense_limit()` (8 n^2 bytes, half of it touched: about 3 GB at 28,000); the iterative solve
+  /// beyond needs about 0.55 GB at 50,000.
   Fitting_options& max_centers(std::size_t n) { max_centers_ = n; return *this; }
   /// Up to this many centres the fit solves densely (an extended Cholesky factor, 8 n^2 bytes);
-  /// beyond, by preconditioned conjugate gradients in O(n) memory (default 16,000).
+  /// beyond, by preconditioned conjugate gradients in O(n) memory, each solve afresh. The default
+  /// depends on the machine: the most centres whose factor, bounded by 12.8 n^2 bytes with the copy
+  /// made while it grows, takes two fifths of the physical memory, between 16,000 and 32,000 (28,100
+  /// on a 25 GB machine, 16,000 on 8 GB or less).
   Fitting_options& dense_limit(std::size_t n) { dense_limit_ = n; return *this; }
   /// The most iterations (default 60).
   Fitting_options& max_iterations(std::size_t n) { max_iterations_ = n; return *this; }
@@ -241,7 +246,7 @@ public:
 private:
   double tolerance_ = 1e-3;
   std::size_t max_centers_ = 50000;
-  std::size_t dense_limit_ = 16000;
+  std::size_t dense_limit_ = internal::dense_limit_for_memory(internal::physical_memory_bytes());
   std::size_t max_iterations_ = 60;
   double time_budget_ = 0;
   double offset_ = 0.01;

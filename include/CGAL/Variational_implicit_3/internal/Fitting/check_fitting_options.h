@@ -10,6 +10,7 @@
 #include <CGAL/Variational_implicit_3/Fitting_options.h>
 #include <CGAL/Variational_implicit_3/exceptions.h>
 #include <CGAL/Variational_implicit_3/internal/Interpolant/Cubic_rbf_solver.h>
+#include <CGAL/Variational_implicit_3/internal/dense_limit_for_memory.h>
 
 #include <CGAL/Bbox_3.h>
 
@@ -18,18 +19,10 @@
 #include <cstddef>
 #include <sstream>
 #include <string>
-#include <unistd.h>
 
 namespace CGAL {
 namespace Variational_implicit_3 {
 namespace internal {
-
-/// Physical memory in bytes (0 if unknown).
-inline double physical_memory_bytes()
-{
-  const long pages = ::sysconf(_SC_PHYS_PAGES), size = ::sysconf(_SC_PAGE_SIZE);
-  return (pages > 0 && size > 0) ? double(pages) * double(size) : 0.0;
-}
 
 /// Peak bytes of a fit of an input of `faces` triangles: the oracle with the loop's samples and grids
 /// (measured with `varimp fit` on tori of 40,000 to 1.6 million faces: about 30 MB and 720 bytes a

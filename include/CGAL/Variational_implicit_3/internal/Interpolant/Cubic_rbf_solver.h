@@ -20,6 +20,7 @@
 
 #include <CGAL/Variational_implicit_3/internal/Interpolant/Dense_cubic_rbf_solver.h>
 #include <CGAL/Variational_implicit_3/internal/Interpolant/Iterative_cubic_rbf_solver.h>
+#include <CGAL/Variational_implicit_3/internal/dense_limit_for_memory.h>
 
 #include <algorithm>
 #include <array>
@@ -39,8 +40,10 @@ public:
   /// fresh dense one from a few thousand points (4x at 12,000, benchmark/README.md), but the
   /// fitting loop's late iterations add tens of points to thousands, which the dense factor absorbs
   /// in O(n^2 k) while the iteration starts over (measured on nefertiti: solves took 66 s in all with
-  /// a limit of 8,000, 22 s with 16,000). So the dense solver runs as long as memory is modest.
-  static constexpr std::size_t default_dense_limit = 16000;
+  /// a limit of 8,000, 22 s with 16,000). So the dense solver runs as long as memory is modest. The
+  /// fit's default is higher where the machine's memory allows (dense_limit_for_memory.h); this one
+  /// is interpolate()'s, whose single fresh solve the iterative solver does faster.
+  static constexpr std::size_t default_dense_limit = least_default_dense_limit;
 
   explicit Cubic_rbf_solver(std::size_t dense_limit = default_dense_limit) : dense_limit_(dense_limit) {}
 
@@ -59,7 +62,7 @@ public:
   /// grows), or the iterative solver's subdomain matrices, whichever is larger.
   static double bytes_for(std::size_t n, std::size_t dense_limit = default_dense_limit)
   {
-    const double dense = Dense_cubic_rbf_solver::bytes_for((std::min)(n, dense_limit)) * 1.6;
+    const double m = double((std::min)(n, dense_limit)), dense = dense_bytes_per_square * m * m;
     return n > dense_limit ? (std::max)(dense, Iterative_cubic_rbf_solver::bytes_for(n)) : dense;
   }
 
