@@ -1,8 +1,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The fitting loop's stopping rules (internal/Fitting/Measurement.h) on measurements and iteration
 // histories made by hand: when a function passes, how functions compare, where the worst error is,
-// and when a fit that does not pass has stalled.
+// and when a fit that does not pass has stalled; and the bound on a sample's distance to the zero
+// set where f is flat (internal/Fitting/zero_set_distance.h).
 #include <CGAL/Variational_implicit_3/internal/Fitting/Measurement.h>
+#include <CGAL/Variational_implicit_3/internal/Fitting/zero_set_distance.h>
 
 #include <gtest/gtest.h>
 
@@ -129,4 +131,54 @@ TEST(StoppingRules, AFitStallsWhenItsWorstErrorSitsAtOneSpot)
   EXPECT_FALSE(VI::internal::stalled(moving.its, moving.trail, tol));
   spot.add(0.9 * tol, 1080, Vec3{{0.3, 0, 0}});  // within the tolerance: never stalled
   EXPECT_FALSE(VI::internal::stalled(spot.its, spot.trail, tol));
+}
+
+namespace {
+
+// f = k (rho - r1)(rho - r2), rho = |x|: a shell between two close spheres, flat between them; its
+// gradient at the zeros is k (r2 - r1).
+struct Shell
+{
+  double r1, r2, k;
+  double value(const Vec3& x) const
+  {
+    const double rho = std::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]);
+    return k * (rho - r1) * (rho - r2);
+  }
+  VI::internal::Value_and_gradient operator()(const Vec3& x) const
+  {
+    const double rho = std::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]), d = k * (2 * rho - r1 - r2) / rho;
+    return {value(x), d * x[0], d * x[1], d * x[2]};
+  }
+};
+
+} // namespace
+
+// On the unit sphere, with f's zeros at 0.98 and 1.01, the first-order distance |f| / |grad f| is
+// 0.02, twice the true 0.01: the bound finds the zero at 1.01, along the gradient and the normal
+// alike, and is never below the true distance; beyond its reach it bounds nothing, nor where f
+// barely crosses zero (a shell whose gradient there is below the crossing gradient asked).
+TEST(ZeroSetDistance, BoundsTheDistanceWhereTheFirstOrderOverstates)
+{
+  const Shell f{0.98, 1.01, 20};  // |grad f| = 0.6 at the zeros, 0.2 at p
+  const Vec3 p{{0.6, 0.8, 0}}, n{{0.6, 0.8, 0}};
+  const VI::internal::Value_and_gradient g = f(p);
+  const double first_order = std::abs(g.value) / std::sqrt(g.gx * g.gx + g.gy * g.gy + g.gz * g.gz);
+  EXPECT_NEAR(first_order, 0.02, 1e-9);
+  const double precision = 1e-4;
+  const double bound = VI::internal::zero_set_distance_bound(f, p, n, first_order, precision, 0.3);
+  EXPECT_GE(bound, 0.01);
+  EXPECT_LE(bound, 0.01 + precision);
+  // A point inside the shell, 0.005 below its outer zero.
+  const Vec3 q{{0, 0, 1.005}};
+  EXPECT_LT(f.value(q), 0);
+  EXPECT_LE(VI::internal::zero_set_distance_bound(f, q, Vec3{{0, 0, 1}}, 0.02, precision, 0.3), 0.005 + precision);
+  EXPECT_TRUE(std::isinf(VI::internal::zero_set_distance_bound(f, p, n, 0.005, precision, 0.3)));
+  // The same shell with f 20 times flatter: |grad f| = 0.03 at its zeros.
+  const Shell flatter{0.98, 1.01, 1};
+  EXPECT_TRUE(std::isinf(VI::internal::zero_set_distance_bound(flatter, p, n, first_order, precision, 0.3)));
+  EXPECT_LE(VI::internal::zero_set_distance_bound(flatter, p, n, first_order, precision, 0.01), 0.01 + precision);
+  // A point of the zero set's segment, to the precision asked.
+  const Vec3 z = VI::internal::bisect(f, Vec3{{0, 0, 1}}, Vec3{{0, 0, 1.02}}, precision);
+  EXPECT_NEAR(z[2], 1.01, precision);
 }

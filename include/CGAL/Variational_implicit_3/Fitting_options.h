@@ -29,7 +29,7 @@ struct Fitting_iteration
   std::size_t iteration = 0;    ///< 1, 2, ...
   std::size_t centers = 0;      ///< centres of the function measured
   double max_error = 0;         ///< the larger of the two below: a two-sided (Hausdorff) estimate, relative to the diagonal
-  double max_surface_error = 0; ///< input -> zero set: max over fresh surface samples of |f|/|∇f| (first-order distance)
+  double max_surface_error = 0; ///< input -> zero set: max over fresh surface samples of |f|/|∇f| (first-order distance; where it exceeds the tolerance and |∇f| < 0.7, at most the distance to a zero of f found on two lines from the sample)
   double max_zero_set_error = 0;///< zero set -> input: max distance to the mesh of zero-set points (grid-edge crossings, seed rays, and the vertices of the mesh check when it ran); NaN (null in a report) in an iteration that left the grid and the zero set out (while the samples fail and the grid's last measurement found nothing, three iterations in four)
   double mean_error = 0;        ///< mean of the same
   std::size_t sign_errors = 0;  ///< volume samples farther than the tolerance from the mesh where f has the wrong sign
@@ -51,7 +51,7 @@ struct Fitting_iteration
 struct Fitting_error_location
 {
   std::array<double, 3> point{{0, 0, 0}};  ///< a point of the input surface (distance to the zero set) or of the zero set (distance to the input), user coordinates
-  double error = 0;                        ///< that distance (first order on the input side), relative to the diagonal
+  double error = 0;                        ///< that distance (first order on the input side, bounded where f is flat: `max_surface_error`), relative to the diagonal
 };
 
 /// \ingroup PkgVariationalImplicit3Ref

@@ -286,17 +286,23 @@ private:
       offset_surface.push_back(pending_points_.size() - 1);
       offset_thin_only.push_back(thin_only);
     };
+    // Surface samples are ranked by their first-order distance, not by the bound that decides
+    // whether the function passes (Fitting_measure): where f is flat the part is thin, and its
+    // constraints there keep its walls whole while the fit goes on.
+    std::vector<std::size_t> ranked(m.surface.size());
+    std::iota(ranked.begin(), ranked.end(), std::size_t(0));
+    std::stable_sort(ranked.begin(), ranked.end(), [&](std::size_t a, std::size_t b) { return m.surface[a].first_order > m.surface[b].first_order; });
     std::vector<char> taken(m.surface.size(), 0);
     for(double radius = (std::max)(tol, 0.5 * spacing);; radius /= 2) {
       radius = (std::max)(radius, tol);
       Point_hash_grid batch(radius);
       for(const Vec3& p : pending_points_) batch.insert(p);
-      auto admissible = [&](const Vec3& p) {
-        return clear_of_constraints(p, min_spacing) && !batch.has_point_within(p, radius);
+      auto admissible = [&](const Vec3& p, double apart) {
+        return clear_of_constraints(p, apart) && !batch.has_point_within(p, radius);
       };
       for(const auto& [p, d] : m.sign_errors) {  // wrongly signed volume points get their exact value
         if(added >= budget / 4) break;
-        if(!admissible(p)) continue;
+        if(!admissible(p, min_spacing)) continue;
         batch.insert(p);
         add_constraint(p, d);
         ++added;
@@ -306,7 +312,7 @@ private:
         std::size_t taken_here = 0;
         for(const auto& e : points) {
           if(taken_here >= cap || added >= budget) break;
-          if(!admissible(e.p)) continue;
+          if(!admissible(e.p, min_spacing)) continue;
           batch.insert(e.p);
           add_constraint(e.p, e.signed_distance);
           ++added;
@@ -315,10 +321,13 @@ private:
       };
       add_exact(m.zero_set_errors, budget / 4);  // zero-set points far from the mesh
       add_exact(m.weak_nodes, budget / 8);       // plateaus of f near 0 away from the surface
-      for(std::size_t i = 0; i < m.surface.size(); ++i) {
+      for(const std::size_t i : ranked) {
         const Candidate& c = m.surface[i];
-        if(c.error <= Context::select_fraction * tol || added >= budget) break;
-        if(taken[i] || !admissible(c.p)) continue;
+        if(c.first_order <= Context::select_fraction * tol || added >= budget) break;
+        // A sample beyond the tolerance, bound included, may come within half the spacing of a
+        // constraint: a vertex of beast's, tol/4 to tol/2 from one, stayed at 1.12 tolerances for
+        // 11 rounds, every round's worst, and kept the fit from converging.
+        if(taken[i] || !admissible(c.p, c.error > tol ? min_spacing / 2 : min_spacing)) continue;
         taken[i] = 1;
         batch.insert(c.p);
         add_constraint(c.p, 0.0);

@@ -2,9 +2,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
 // The loop's measurement of a function against the input, both ways: fresh random samples of the
-// input (its distance to the zero set, |f| / |grad f|) and of the volume (f's sign against the
-// oracle's), the validation grid's nodes (Validation_grid.h) and the zero set's own points (grid-edge
-// crossings and points on rays from the meshers' seeds, measured against the input).
+// input (its distance to the zero set, |f| / |grad f|, bounded by a zero found nearer where f is
+// flat: zero_set_distance.h) and of the volume (f's sign against the oracle's), the validation
+// grid's nodes (Validation_grid.h) and the zero set's own points (grid-edge crossings and points on
+// rays from the meshers' seeds, measured against the input).
 
 #ifndef CGAL_VARIATIONAL_IMPLICIT_3_INTERNAL_FITTING_MEASURE_H
 #define CGAL_VARIATIONAL_IMPLICIT_3_INTERNAL_FITTING_MEASURE_H
@@ -12,6 +13,7 @@
 #include <CGAL/Variational_implicit_3/internal/Fitting/Fitting_context.h>
 #include <CGAL/Variational_implicit_3/internal/Fitting/Measurement.h>
 #include <CGAL/Variational_implicit_3/internal/Fitting/Validation_grid.h>
+#include <CGAL/Variational_implicit_3/internal/Fitting/zero_set_distance.h>
 #include <CGAL/Variational_implicit_3/internal/parallel.h>
 
 #include <algorithm>
@@ -78,7 +80,7 @@ public:
     std::vector<Candidate> surface;
     surface.reserve(s.size());
     for(const Surface_sample& x : s)
-      if(c_.sample_counts(x.p)) surface.push_back(Candidate{x.p, x.n, 0, 0});
+      if(c_.sample_counts(x.p)) surface.push_back(Candidate{x.p, x.n});
 
     // Volume samples: uniform in the meshers' bounding sphere, and in a band around the surface.
     std::vector<Vec3> volume;
@@ -102,7 +104,20 @@ public:
         const Value_and_gradient g = f(surface[i].p);
         const double gn = std::sqrt(g.gx * g.gx + g.gy * g.gy + g.gz * g.gz);
         surface[i].gradient_norm = gn;
-        surface[i].error = std::abs(g.value) / (std::max)(gn, 1e-12);
+        surface[i].first_order = surface[i].error = std::abs(g.value) / (std::max)(gn, 1e-12);
+      }
+    });
+    // Where f is flat its first-order distance overstates: there a zero found nearer bounds it, and
+    // the bound decides whether the function passes (the first-order distance still ranks the
+    // samples for constraints: Constraint_selection). Beast's samples beyond the tolerance late in
+    // its fit had |grad f| of 0.01-0.2; with the bound its fit converged for the first time
+    // (benchmark/README.md, "Where f is flat").
+    parallel_for_ranges(surface.size(), 1024, [&](std::size_t b, std::size_t e) {
+      c_.poll();
+      for(std::size_t i = b; i < e; ++i) {
+        Candidate& x = surface[i];
+        if(x.error > c_.tol && x.gradient_norm < flat_gradient)
+          x.error = (std::min)(x.error, zero_set_distance_bound(f, x.p, x.n, x.error, 0.1 * c_.tol, crossing_gradient));
       }
     });
     std::vector<double> fv(volume.size());
@@ -219,17 +234,14 @@ private:
     c_.report.seconds_oracle += Context::seconds_since(t_oracle);
   }
 
+  // Below this |grad f| a sample's first-order distance is bounded (zero_set_distance_bound()) by a
+  // zero where |grad f| is at least crossing_gradient. Zeros that f barely crosses counted at first,
+  // and horse (seed 0) then passed its samples with handles through its thin walls that nine mesh
+  // checks did not remove; counted from 0.3 on, it converged with its genus (from 0.1, not).
+  static constexpr double flat_gradient = 0.7, crossing_gradient = 0.3;
+
   // A zero-set point on the segment [a, b], whose ends f separates, to within tol/10.
-  Vec3 bisect(const Current_function& f, Vec3 a, Vec3 b) const
-  {
-    const bool a_negative = f.value(a) < 0;
-    const double precision = 0.1 * c_.tol;
-    while(squared_distance(a, b) > precision * precision) {
-      const Vec3 mid{{(a[0] + b[0]) / 2, (a[1] + b[1]) / 2, (a[2] + b[2]) / 2}};
-      ((f.value(mid) < 0) == a_negative ? a : b) = mid;
-    }
-    return {{(a[0] + b[0]) / 2, (a[1] + b[1]) / 2, (a[2] + b[2]) / 2}};
-  }
+  Vec3 bisect(const Current_function& f, const Vec3& a, const Vec3& b) const { return internal::bisect(f, a, b, 0.1 * c_.tol); }
 
   // Zero-set points far from the input: grid-edge crossings and crossings along rays from the
   // meshers' seeds, each found by bisection, then measured against the input (zero_set_points()).

@@ -25,11 +25,14 @@ namespace CGAL {
 namespace Variational_implicit_3 {
 namespace internal {
 
-/// A surface sample of a measurement: where, the input's normal, and f's distance estimate there.
+/// A surface sample of a measurement: where, the input's normal, and f's distance to the zero set
+/// there. `error` is what the fit is judged by: the first-order distance |f| / |grad f|, or, where
+/// f is flat, a smaller bound found from a zero of f (zero_set_distance_bound()); `first_order`
+/// ranks the samples for new constraints.
 struct Candidate
 {
   Vec3 p, n;
-  double error = 0, gradient_norm = 0;
+  double error = 0, gradient_norm = 0, first_order = 0;
 };
 
 struct Measurement
