@@ -99,7 +99,9 @@ struct Fitting_report
   double mean_error = 0;                     ///< the result's mean error, relative to the diagonal
   /// Of a fit that stopped short and was meshed once more (see `Fitting_options::mesh_check()`):
   /// the largest distance from the input's samples and vertices to the returned mesh, relative to
-  /// the diagonal, and part of `max_error`; 0 otherwise (a converged fit's samples bound it).
+  /// the diagonal, and part of `max_error`; 0 otherwise. A converged fit's samples bound the input's
+  /// distance to the zero set, not to its mesh, which can miss a sliver of the zero set (horse: one
+  /// vertex 0.276% from the mesh, on the zero set; benchmark/README.md).
   double input_to_mesh = 0;
   std::size_t sign_errors = 0;               ///< the result's sign errors
   double farthest_sign_error = 0;            ///< the result's farthest sign error (see `Fitting_iteration`)
