@@ -286,9 +286,13 @@ int run(const std::vector<std::string>& args)
     std::cerr << (report.converged ? "converged" : "not converged (" + report.stop_reason + ")") << ": " << report.centers
               << " centres, max error " << report.max_error << " of the diagonal (target " << o.tolerance() << "), "
               << report.sign_errors << " sign errors, " << total << " s\n";
-  if(!quiet && mesh_written)
+  if(!quiet && mesh_written) {
     std::cerr << "mesh: " << written.vertices << " vertices, " << written.faces << " faces, every vertex within "
-              << written.max_distance << " of the diagonal of the input\n";
+              << written.max_distance << " of the diagonal of the input";
+    if(written.checked && report.input_to_mesh > 0)  // the check's mesh: the fit measured the input against it
+      std::cerr << ", the input's samples and vertices within " << report.input_to_mesh << " of it";
+    std::cerr << "\n";
+  }
   if(!quiet && report.thickened > 0)
     std::cerr << "thickened: walls thinner than the tolerance at " << report.thickened << " surface points, their sheets moved outward by up to "
               << report.max_thickening << " of the diagonal (in the error above) — see \"thickening\" in the report\n";

@@ -20,8 +20,10 @@
 #include <fstream>
 #include <iostream>
 #include <limits>
+#include <map>
 #include <optional>
 #include <random>
+#include <set>
 #include <string>
 #include <thread>
 
@@ -371,6 +373,145 @@ TEST(Fitting, StoppedShortReportsTheInputsDistanceToItsMesh)
   EXPECT_GE(r.max_error, r.input_to_mesh);
   ASSERT_FALSE(r.worst.empty());
   EXPECT_DOUBLE_EQ(r.worst.front().error, r.max_error);  // the farthest point, first
+}
+
+// `triangles` without those whose vertices all lie beyond x = cut (a cap of a closed surface), the
+// hole closed by a fan over its rim: a closed mesh of the same topology whose every vertex is one
+// of the given ones, which misses the cap.
+void replace_cap_by_fan(const std::vector<std::array<double, 3>>& points, std::vector<std::array<std::size_t, 3>>& triangles, double cut)
+{
+  auto beyond = [&](const std::array<std::size_t, 3>& t) { return points[t[0]][0] > cut && points[t[1]][0] > cut && points[t[2]][0] > cut; };
+  triangles.erase(std::remove_if(triangles.begin(), triangles.end(), beyond), triangles.end());
+  std::set<std::pair<std::size_t, std::size_t>> edges;
+  for(const auto& t : triangles)
+    for(int k = 0; k < 3; ++k) edges.insert({t[k], t[(k + 1) % 3]});
+  std::map<std::size_t, std::size_t> next;  // along the rim: the directed edges without a twin
+  for(const auto& [a, b] : edges)
+    if(!edges.count({b, a})) next[a] = b;
+  ASSERT_GE(next.size(), 3u);
+  std::vector<std::size_t> rim{next.begin()->first};
+  while(next.at(rim.back()) != rim.front()) rim.push_back(next.at(rim.back()));
+  ASSERT_EQ(rim.size(), next.size());  // one loop
+  for(std::size_t i = 1; i + 1 < rim.size(); ++i) triangles.push_back({{rim[0], rim[i + 1], rim[i]}});
+}
+
+// The mesh check measures the input against the mesh too: a mesh whose every vertex lies on the
+// input can still miss part of it (horse: fins every mesh missed, 0.27% from a converged fit's
+// mesh). Here the check's mesher replaces the far cap of the second of two balls by a fan over its
+// rim: the same topology, every vertex on the zero set. Each checked iteration counts the cap's
+// distance, the fit does not converge, and the report's worst place and its input_to_mesh say where
+// and how far.
+TEST(Fitting, MeshThatMissesInputFailsTheCheck)
+{
+  const Soup two = merged(sphere(1.0, 24), sphere(1.0, 24, Kernel::Point_3(4, 0, 0)));
+  const Oracle oracle(two);
+  const VI::internal::Zero_set_mesher without_cap = [](const VI::Cubic_rbf_model& model, std::vector<std::array<double, 3>>& points,
+                                                      std::vector<std::array<std::size_t, 3>>& triangles,
+                                                      const std::atomic<bool>* cancel, double max_facets) {
+    VI::internal::mesh_zero_set_for_check(model, points, triangles, cancel, max_facets);
+    replace_cap_by_fan(points, triangles, 4.5);
+  };
+  VI::Fitting_report r;
+  VI::internal::fit_cubic_rbf(oracle, VI::Fitting_options().tolerance(2e-3), r, without_cap);
+  EXPECT_FALSE(r.converged) << r.stop_reason;
+  const double missed = 0.4 / r.diagonal;  // the cap's pole is 0.5 from the fan
+  std::size_t checked = 0;
+  for(const VI::Fitting_iteration& it : r.iterations)
+    if(it.mesh_checked) {
+      ++checked;
+      EXPECT_EQ(it.topology_kept, std::optional<bool>(true)) << "iteration " << it.iteration;
+      EXPECT_GE(it.max_error, missed) << "iteration " << it.iteration;
+    }
+  EXPECT_GE(checked, 2u);
+  EXPECT_GE(r.input_to_mesh, missed);
+  EXPECT_GE(r.max_error, r.input_to_mesh);
+  ASSERT_FALSE(r.worst.empty());
+  EXPECT_GT(r.worst.front().point[0], 4.5);  // on the cap
+}
+
+// A closed lens over [x0, x0 + 2] x [-1, 1], its two sheets joined at the rim, thickness h at the
+// centre: nowhere does it enclose a solid thicker than h, not even at its rim, which is a fold of
+// no thickness (as a fin of the input is).
+Soup lens(double x0, double h, int n)
+{
+  Soup s;
+  auto bulge = [&](int i, int j) {
+    const double u = 2.0 * i / n - 1, v = 2.0 * j / n - 1;
+    return 0.5 * h * (1 - u * u) * (1 - v * v);
+  };
+  std::vector<std::size_t> top((n + 1) * (n + 1)), bottom(top.size());
+  for(int i = 0; i <= n; ++i)
+    for(int j = 0; j <= n; ++j) {
+      const std::size_t k = std::size_t(i * (n + 1) + j);
+      const double x = x0 + 2.0 * i / n, y = 2.0 * j / n - 1;
+      top[k] = s.points.size();
+      s.points.push_back(Kernel::Point_3(x, y, bulge(i, j)));
+      const bool rim = i == 0 || j == 0 || i == n || j == n;
+      bottom[k] = rim ? top[k] : s.points.size();
+      if(!rim) s.points.push_back(Kernel::Point_3(x, y, -bulge(i, j)));
+    }
+  for(int i = 0; i < n; ++i)
+    for(int j = 0; j < n; ++j) {
+      const std::size_t a = std::size_t(i * (n + 1) + j), b = a + std::size_t(n + 1), c = b + 1, d = a + 1;
+      s.triangles.push_back({{top[a], top[b], top[c]}});
+      s.triangles.push_back({{top[a], top[c], top[d]}});
+      s.triangles.push_back({{bottom[a], bottom[c], bottom[b]}});
+      s.triangles.push_back({{bottom[a], bottom[d], bottom[c]}});
+    }
+  return s;
+}
+
+// Which input a checked mesh may miss: none that a solid can follow. The check's mesher here keeps
+// the first ball of three parts: a lens a fifth of a tolerance thick, which encloses no solid a
+// third of a tolerance thick anywhere (as a fold or a fin of no volume), and a second ball, which
+// does. The ball's samples fail the check, and the probes beside them become constraints; the
+// lens's are only reported.
+TEST(ZeroSetCheck, InputMissedWhereASolidCanFollowItFailsTheCheck)
+{
+  typedef VI::internal::Fitting_context<Oracle> Context;
+  const double tol = 2e-3, diagonal = std::sqrt(64.0 + 4 + 4);
+  const Soup first = sphere(1.0, 24);
+  const Soup parts = merged(merged(first, lens(2, 0.2 * tol * diagonal, 16)), sphere(1.0, 24, Kernel::Point_3(6, 0, 0)));
+  const Oracle oracle(parts);
+  ASSERT_NEAR(std::sqrt(CGAL::squared_distance(Kernel::Point_3(oracle.bbox().xmin(), oracle.bbox().ymin(), oracle.bbox().zmin()),
+                                               Kernel::Point_3(oracle.bbox().xmax(), oracle.bbox().ymax(), oracle.bbox().zmax()))),
+              diagonal, 0.01 * diagonal);
+  const VI::internal::Zero_set_mesher first_ball = [&](const VI::Cubic_rbf_model&, std::vector<std::array<double, 3>>& points,
+                                                      std::vector<std::array<std::size_t, 3>>& triangles, const std::atomic<bool>*, double) {
+    points.clear();
+    for(const auto& p : first.points) points.push_back({{p.x(), p.y(), p.z()}});
+    triangles = first.triangles;
+  };
+  const VI::Fitting_options o = VI::Fitting_options().tolerance(tol);
+  VI::Fitting_report r;
+  Context c(oracle, o, r);
+  const VI::internal::Surface_sampler sampler(c.points, oracle.triangles(), oracle.triangle_signs());
+  c.set_sampler(sampler, false);
+  VI::internal::Fitting_measure<Oracle> measure(c);
+  VI::internal::Zero_set_check<Oracle> check(c, measure, first_ball, false);
+  VI::Cubic_rbf_model model;  // f = 0: the probes go along the input's normals only
+  model.tolerance = tol;
+  VI::internal::Measurement m;
+  ASSERT_TRUE(check.mesh_and_measure(model, m));
+  check.measure_input(VI::internal::Current_function::of(model), check.points(), check.triangles(), m);
+  auto x = [&](const VI::internal::Vec3& u) { return c.user(u).x(); };
+  EXPECT_NEAR(m.max_input_to_mesh, 6.0 / diagonal, 0.01);  // the second ball's far pole, 6 from the first ball
+  ASSERT_FALSE(m.missed_input.empty());
+  for(const auto& [p, d] : m.missed_input) {
+    EXPECT_GT(x(p), 4.9);  // on the second ball
+    EXPECT_GT(d, 1.25 * tol);
+  }
+  EXPECT_GE(m.max_error, m.missed_input.front().second);
+  ASSERT_FALSE(m.unfollowable_input.empty());
+  for(const auto& [p, d] : m.unfollowable_input) {
+    EXPECT_GT(x(p), 1.99);  // on the lens
+    EXPECT_LT(x(p), 4.01);
+  }
+  ASSERT_FALSE(m.topology_errors.empty());
+  for(const auto& [p, d] : m.topology_errors) {
+    EXPECT_GT(x(p), 4.9);
+    EXPECT_LE(std::abs(d), tol);  // a probe's exact distance: within two thirds of a tolerance
+  }
 }
 
 // A hollow ball (outer sphere outward, inner one inward: a solid with a cavity) and the same with a
@@ -1021,7 +1162,7 @@ TEST(FittingRealMesh, SpotBeyondTheDenseLimitConverges)
 // was enforced, the function with the lowest sample error (0.10%) was kept and its final mesh check
 // found 0.90%, against 0.35% for the function checked at iteration 22 (measured). The result's
 // max_error also holds the input's distance to its mesh (input_to_mesh), which the checks along the
-// way did not measure.
+// way count only beyond 1.25 tolerances.
 TEST(FittingRealMesh, StoppedShortKeepsTheBestCheckedFunction)
 {
   const std::string path = shared_mesh("teapot.obj");

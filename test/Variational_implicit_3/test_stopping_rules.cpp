@@ -163,7 +163,7 @@ TEST(ZeroSetDistance, BoundsTheDistanceWhereTheFirstOrderOverstates)
   const Shell f{0.98, 1.01, 20};  // |grad f| = 0.6 at the zeros, 0.2 at p
   const Vec3 p{{0.6, 0.8, 0}}, n{{0.6, 0.8, 0}};
   const VI::internal::Value_and_gradient g = f(p);
-  const double first_order = std::abs(g.value) / std::sqrt(g.gx * g.gx + g.gy * g.gy + g.gz * g.gz);
+  const double first_order = std::abs(g.value) / g.gradient_norm();
   EXPECT_NEAR(first_order, 0.02, 1e-9);
   const double precision = 1e-4;
   const double bound = VI::internal::zero_set_distance_bound(f, p, n, first_order, precision, 0.3);

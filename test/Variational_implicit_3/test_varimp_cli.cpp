@@ -124,6 +124,12 @@ TEST_F(Cli, FitWritesModelReportAndClosedMesh)
   EXPECT_LE(distance, 3e-3);
   EXPECT_EQ(j["mesh"]["checked_mesh"], true);
   EXPECT_NE(r.err.find("every vertex within"), std::string::npos) << r.err;
+  // ... and the input was measured against it: within 1.25 tolerances (the mesh lies up to its facet
+  // distance, a quarter tolerance, from the zero set).
+  const double input_to_mesh = j["input_to_mesh"];
+  EXPECT_GT(input_to_mesh, 0);
+  EXPECT_LE(input_to_mesh, 1.25 * 3e-3);
+  EXPECT_NE(r.err.find("the input's samples and vertices within"), std::string::npos) << r.err;
   // The model evaluates: inside the tube negative, in the hole positive.
   const Result e = run("eval " + model + " " + file("q.xyz", "1 0 0\n0 0 0\n"));
   ASSERT_EQ(e.status, 0) << e.err;

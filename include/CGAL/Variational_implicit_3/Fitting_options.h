@@ -97,11 +97,12 @@ struct Fitting_report
   std::size_t centers = 0;                   ///< centres of the result
   double max_error = 0;                      ///< the result's max error, relative to the diagonal
   double mean_error = 0;                     ///< the result's mean error, relative to the diagonal
-  /// Of a fit that stopped short and was meshed once more (see `Fitting_options::mesh_check()`):
-  /// the largest distance from the input's samples and vertices to the returned mesh, relative to
-  /// the diagonal, and part of `max_error`; 0 otherwise. A converged fit's samples bound the input's
-  /// distance to the zero set, not to its mesh, which can miss a sliver of the zero set (horse: one
-  /// vertex 0.276% from the mesh, on the zero set; benchmark/README.md).
+  /// The largest distance from the input's samples and vertices to the returned mesh
+  /// (`surface_points`, see `Fitting_options::mesh_check()`), relative to the diagonal; 0 without
+  /// one. Of a converged fit, at most 1.25 tolerances (the mesh lies up to its facet distance from
+  /// the zero set) but where the input encloses no solid a third of a tolerance thick to follow, a
+  /// fold or a fin of no volume: there it may be larger, and `warnings` and `worst` say so and where.
+  /// Of a fit that stopped short, part of `max_error`.
   double input_to_mesh = 0;
   std::size_t sign_errors = 0;               ///< the result's sign errors
   double farthest_sign_error = 0;            ///< the result's farthest sign error (see `Fitting_iteration`)

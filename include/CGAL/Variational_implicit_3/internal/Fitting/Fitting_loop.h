@@ -38,6 +38,7 @@
 #include <array>
 #include <limits>
 #include <optional>
+#include <sstream>
 #include <utility>
 #include <vector>
 
@@ -123,6 +124,10 @@ public:
         if(report.mesh_checks < max_mesh_checks) {
           check_by_meshing(f, m);
           if(!m.mesher_failed) check_->check_topology(f, m);
+          // The input against the mesh, last and only where all else passed: the other checks'
+          // constraints come first, and a check that fails anyway is spared its cost (a second or
+          // so on horse).
+          if(passes(m)) check_->measure_input(f, check_->points(), check_->triangles(), m);
         }
         else m.unchecked = true;
       }
@@ -171,6 +176,7 @@ public:
       break;
     }
     check_unconverged(best);
+    warn_of_unfollowable_input();
     finish(best);
     std::vector<std::array<double, 3>> places = std::move(report.topology.places);
     report.topology = check_->topology_of(report.surface_points, report.surface_triangles);
@@ -254,21 +260,32 @@ private:
       report.surface_points.swap(check_->points());
       report.surface_triangles.swap(check_->triangles());
     }
-    // The input against the mesh it gets: the samples' distance to the zero set is first-order.
-    if(report.surface_triangles.empty()) return;
-    const std::pair<Vec3, double> far = check_->farthest_input_point(report.surface_points, report.surface_triangles);
-    report.input_to_mesh = far.second;
-    if(far.second > report.max_error) {
-      report.max_error = far.second;
-      report.worst.push_back(Fitting_error_location{Context::to_array(c_.user(far.first)), far.second});
-      report.worst = c_.spread_worst(std::move(report.worst));
-    }
+    // The input against the mesh it gets, and that distance in its error.
+    Measurement returned;
+    check_->measure_input(Current_function::of(best), report.surface_points, report.surface_triangles, returned);
+    report.input_to_mesh = returned.max_input_to_mesh;
+    report.max_error = (std::max)(report.max_error, report.input_to_mesh);
+    std::vector<Fitting_error_location> worst = error_locations(returned);
+    worst.insert(worst.end(), report.worst.begin(), report.worst.end());
+    report.worst = c_.spread_worst(std::move(worst));
+  }
+
+  // A converged fit whose mesh the input lies farther from than a mesh check allows: only where the
+  // input encloses no solid to follow (Zero_set_check::measure_input()).
+  void warn_of_unfollowable_input() const
+  {
+    Fitting_report& report = c_.report;
+    if(!report.converged || !(report.input_to_mesh > Zero_set_check<Oracle>::missed_input_fraction * c_.tol)) return;
+    std::ostringstream w;
+    w << "the input lies up to " << report.input_to_mesh << " of the diagonal from the mesh where it encloses no solid a third "
+      << "of the tolerance thick, a fold or a fin of no volume that the surface of a solid cannot follow (the worst places)";
+    report.warnings.push_back(w.str());
   }
 
   // What the report says of the function it returns.
   struct Figures
   {
-    double max_error = 0, mean_error = 0, farthest_sign_error = 0;
+    double max_error = 0, mean_error = 0, farthest_sign_error = 0, input_to_mesh = 0;
     std::size_t sign_errors = 0, centers = 0;
     std::vector<Fitting_error_location> worst;
     std::vector<std::array<double, 3>> topology_places;
@@ -276,7 +293,8 @@ private:
 
   Figures figures_of(const Measurement& m) const
   {
-    return Figures{m.max_error, m.mean_error, farthest_sign_error(m), m.sign_errors.size(), solver_.size(), c_.spread_worst(error_locations(m)), m.topology_places};
+    return Figures{m.max_error, m.mean_error, farthest_sign_error(m), m.max_input_to_mesh, m.sign_errors.size(), solver_.size(),
+                   c_.spread_worst(error_locations(m)), m.topology_places};
   }
 
   void publish(Figures r)
@@ -286,6 +304,7 @@ private:
     report.mean_error = r.mean_error;
     report.sign_errors = r.sign_errors;
     report.farthest_sign_error = r.farthest_sign_error;
+    report.input_to_mesh = r.input_to_mesh;
     report.centers = r.centers;
     report.worst = std::move(r.worst);
     report.topology.places = std::move(r.topology_places);
@@ -315,6 +334,8 @@ private:
       if(z.error <= c_.tol) break;
       add(z.p, z.error);
     }
+    for(const auto& [p, d] : m.missed_input) add(p, d);
+    for(const auto& [p, d] : m.unfollowable_input) add(p, d);
     return out;
   }
 

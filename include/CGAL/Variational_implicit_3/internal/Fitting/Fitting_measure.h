@@ -102,7 +102,7 @@ public:
       c_.poll();  // evaluations take seconds at 50k centres: stop within a chunk
       for(std::size_t i = b; i < e; ++i) {
         const Value_and_gradient g = f(surface[i].p);
-        const double gn = std::sqrt(g.gx * g.gx + g.gy * g.gy + g.gz * g.gz);
+        const double gn = g.gradient_norm();
         surface[i].gradient_norm = gn;
         surface[i].first_order = surface[i].error = std::abs(g.value) / (std::max)(gn, 1e-12);
       }

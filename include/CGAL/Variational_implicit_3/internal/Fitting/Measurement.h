@@ -39,7 +39,9 @@ struct Measurement
 {
   std::vector<Candidate> surface;  // sorted by decreasing error
   std::vector<std::pair<Vec3, double>> sign_errors;  // point and its exact signed distance
-  std::vector<std::pair<Vec3, double>> topology_errors;  // the same, beside a checked mesh of the wrong topology
+  std::vector<std::pair<Vec3, double>> topology_errors;  // the same, beside a checked mesh of the wrong topology or input it misses
+  std::vector<std::pair<Vec3, double>> missed_input;  // input samples a checked mesh misses, and their distance to it (decreasing)
+  std::vector<std::pair<Vec3, double>> unfollowable_input;  // the same where the input has no solid to follow (Zero_set_check::measure_input())
   std::vector<std::array<double, 3>> topology_places;   // where that mesh's topology differs (user coordinates)
   std::optional<bool> topology_kept;  // the checked mesh's topology is the input's (where it has one)
   std::size_t grid_sign_errors = 0;  // the first of them, at the validation grid's nodes
@@ -51,6 +53,7 @@ struct Measurement
   bool unchecked = false;         // it passed the samples, but no mesh check was left to confirm it
   bool mesher_failed = false;     // ... or the check's mesher found no surface
   double max_surface_error = 0, max_zero_set_error = 0;
+  double max_input_to_mesh = 0;   // the input samples' largest distance to the checked mesh (Zero_set_check::measure_input())
   double max_error = 0, mean_error = 0;  // max_error: the larger of both directions
 };
 

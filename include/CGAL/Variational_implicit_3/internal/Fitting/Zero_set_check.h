@@ -13,6 +13,7 @@
 #include <CGAL/Variational_implicit_3/internal/Fitting/Fitting_measure.h>
 #include <CGAL/Variational_implicit_3/internal/Fitting/Measurement.h>
 #include <CGAL/Variational_implicit_3/internal/Fitting/Thin_parts.h>
+#include <CGAL/Variational_implicit_3/internal/Point_hash_grid.h>
 #include <CGAL/Variational_implicit_3/internal/Soup_topology.h>
 #include <CGAL/Variational_implicit_3/internal/parallel.h>
 
@@ -40,6 +41,10 @@ class Zero_set_check
   typedef typename Context::Clock Clock;
 
 public:
+  /// A checked mesh farther than this many tolerances from an input sample misses it: the mesh lies
+  /// up to a quarter tolerance (its facet distance) from the zero set it approximates.
+  static constexpr double missed_input_fraction = 1.25;
+
   /// `keep_topology`: the input has a topology the checked meshes must keep (Fitting_topology::kept).
   Zero_set_check(const Context& context, const Fitting_measure<Oracle>& measure, Zero_set_mesher mesher, bool keep_topology)
     : c_(context), measure_(measure), mesher_(std::move(mesher)), keep_topology_(keep_topology), thin_parts_(context)
@@ -130,15 +135,105 @@ public:
     for(const auto& l : c_.spread_worst(found.empty() ? across : std::move(found))) m.topology_places.push_back(l.point);
   }
 
-  /// The input's point farthest from a mesh (given in user coordinates), normalized, and its
-  /// distance as a fraction of the diagonal: 20,000 random samples and every vertex (up to 100,000),
-  /// each to its closest point of the mesh (an AABB tree of its triangles). The samples' |f| / |grad
-  /// f| gives the distance to first order only, which means nothing where the zero set has gone: a
-  /// plate half a tolerance thick ended with a mesh of a small part of it (its input up to 90% of the
-  /// diagonal away) while its samples said 12%. Samples near a hole's rim count as in the measurement.
-  /// The mesh has at least one triangle.
-  std::pair<Vec3, double> farthest_input_point(const std::vector<std::array<double, 3>>& points,
-                                               const std::vector<std::array<std::size_t, 3>>& triangles) const
+  /// The input against a checked mesh of f (user coordinates; into `m`): its samples' distances to
+  /// the mesh (input_to_mesh()) give `m.max_input_to_mesh`. The measurement sees f = 0 where the zero set
+  /// passes and bounds the samples' distance to it, but the mesh can still miss a part of the input.
+  /// A sample farther than missed_input_fraction tolerances is probed a third and two thirds of a
+  /// tolerance on both sides along the input's normal and along f's gradient. Where the input's
+  /// normal has the inside behind and the outside in front (the input bounds a solid a third of a
+  /// tolerance thick there), the mesh misses a part a solid can follow: the sample raises
+  /// `m.max_error` and goes into `m.missed_input`, and the probes' exact signed distances become
+  /// topology constraints. Elsewhere the input is a fold or a fin of no volume, or a wall thinner
+  /// than a third of a tolerance, which the surface of a solid cannot follow there (horse: two fins
+  /// at single vertices, 0.27% and 0.14% of the diagonal long, which every mesh missed, and whose
+  /// constraints only moved the fit's errors elsewhere): the sample goes into
+  /// `m.unfollowable_input`, which the report states but which does not fail the check.
+  void measure_input(const Current_function& f, const std::vector<std::array<double, 3>>& points,
+                     const std::vector<std::array<std::size_t, 3>>& triangles, Measurement& m) const
+  {
+    if(triangles.empty()) return;
+    const Input_distances in = input_to_mesh(points, triangles);
+    const double tol = c_.tol;
+    std::vector<std::size_t> far;
+    for(std::size_t i = 0; i < in.d.size(); ++i) {
+      m.max_input_to_mesh = (std::max)(m.max_input_to_mesh, in.d[i]);
+      if(in.d[i] > missed_input_fraction * tol) far.push_back(i);
+    }
+    if(far.empty()) return;
+    std::stable_sort(far.begin(), far.end(), [&](std::size_t a, std::size_t b) { return in.d[a] > in.d[b]; });
+    // Samples `spacing` apart are probed, farthest first: a tolerance, or as much more as keeps them
+    // to max_missed_probes; the others take the verdict of the probed one within the spacing.
+    double spacing = tol;
+    while(spread_count(in.samples, far, spacing) > max_missed_probes) spacing *= 2;
+    static constexpr std::array<double, 4> steps{{-2.0 / 3, -1.0 / 3, 1.0 / 3, 2.0 / 3}};  // tolerances
+    struct Probe
+    {
+      Vec3 p;
+      std::size_t sample;  // the probed sample it belongs to
+      int side;            // along the normal: -1 behind, +1 in front; 0 along f's gradient
+    };
+    std::vector<Probe> probes;
+    std::size_t probed = 0;
+    Point_hash_grid taken(spacing);
+    for(std::size_t k = 0; k < far.size(); ++k) {
+      const Surface_sample& x = in.samples[far[k]];
+      if(taken.has_point_within(x.p, spacing)) continue;
+      taken.insert(x.p, probed);
+      const Value_and_gradient g = f(x.p);
+      const double gn = g.gradient_norm();
+      for(double s : steps) {
+        probes.push_back(Probe{add_scaled(x.p, s * tol, x.n), probed, s < 0 ? -1 : 1});
+        if(gn > 0) probes.push_back(Probe{add_scaled(x.p, s * tol / gn, Vec3{{g.gx, g.gy, g.gz}}), probed, 0});
+      }
+      ++probed;
+    }
+    std::vector<Vec3> at(probes.size());
+    for(std::size_t j = 0; j < probes.size(); ++j) at[j] = probes[j].p;
+    const auto t_oracle = Clock::now();
+    const auto answers = c_.oracle.queries(c_.user(at));
+    c_.report.seconds_oracle += Context::seconds_since(t_oracle);
+    std::vector<char> inside_behind(probed, 0), outside_in_front(probed, 0);
+    std::vector<char> valid(probes.size(), 0);
+    for(std::size_t j = 0; j < probes.size(); ++j) {
+      const Probe& q = probes[j];
+      const auto& a = answers[j];
+      if(Oracle::is_ambiguous(a.oriented_winding_number) || c_.near_rim(q.p)) continue;
+      valid[j] = 1;
+      if(q.side < 0 && a.inside) inside_behind[q.sample] = 1;
+      if(q.side > 0 && !a.inside) outside_in_front[q.sample] = 1;
+    }
+    std::vector<char> followable(probed);
+    for(std::size_t k = 0; k < probed; ++k) followable[k] = inside_behind[k] && outside_in_front[k];
+    for(std::size_t j = 0; j < probes.size(); ++j)
+      if(valid[j] && followable[probes[j].sample]) {
+        const double d = CGAL::to_double(answers[j].distance) / c_.diagonal;
+        m.topology_errors.emplace_back(probes[j].p, answers[j].inside ? -d : d);
+      }
+    for(const std::size_t i : far) {
+      const Surface_sample& x = in.samples[i];
+      const std::size_t k = taken.closest_within(x.p, spacing);
+      if(followable[k]) {
+        m.missed_input.emplace_back(x.p, in.d[i]);
+        m.max_error = (std::max)(m.max_error, in.d[i]);
+      } else m.unfollowable_input.emplace_back(x.p, in.d[i]);
+    }
+  }
+
+  /// The input's samples and their distances to a mesh, as fractions of the diagonal.
+  struct Input_distances
+  {
+    std::vector<Surface_sample> samples;
+    std::vector<double> d;
+  };
+
+  /// The input against a mesh (given in user coordinates): 20,000 random samples and every vertex
+  /// (up to 100,000), each to its closest point of the mesh (an AABB tree of its triangles). The
+  /// samples' |f| / |grad f| gives the distance to first order only, which means nothing where the
+  /// zero set has gone: a plate half a tolerance thick ended with a mesh of a small part of it (its
+  /// input up to 90% of the diagonal away) while its samples said 12%. Samples near a hole's rim
+  /// count as in the measurement (0 where they do not). The mesh has at least one triangle.
+  Input_distances input_to_mesh(const std::vector<std::array<double, 3>>& points,
+                                const std::vector<std::array<std::size_t, 3>>& triangles) const
   {
     typedef typename Oracle::Geom_traits Gt;
     typedef typename Gt::Triangle_3 Triangle_3;
@@ -154,20 +249,34 @@ public:
     Tree tree(faces.begin(), faces.end());
     tree.accelerate_distance_queries();
     std::mt19937_64 rng(c_.options.seed());
-    std::vector<Surface_sample> s = c_.sampler->random_samples(20000, rng);
+    Input_distances in;
+    in.samples = c_.sampler->random_samples(20000, rng);
     const std::vector<Surface_sample> v = c_.sampler->vertex_samples(100000, rng);
-    s.insert(s.end(), v.begin(), v.end());
-    std::vector<double> d(s.size(), 0.0);
-    parallel_for_ranges(s.size(), 256, [&](std::size_t b, std::size_t e) {
+    in.samples.insert(in.samples.end(), v.begin(), v.end());
+    in.d.assign(in.samples.size(), 0.0);
+    parallel_for_ranges(in.samples.size(), 256, [&](std::size_t b, std::size_t e) {
       for(std::size_t i = b; i < e; ++i)
-        if(c_.sample_counts(s[i].p)) d[i] = std::sqrt(CGAL::to_double(tree.squared_distance(c_.user(s[i].p))));
+        if(c_.sample_counts(in.samples[i].p))
+          in.d[i] = std::sqrt(CGAL::to_double(tree.squared_distance(c_.user(in.samples[i].p)))) / c_.diagonal;
     });
     c_.report.seconds_mesh_check += Context::seconds_since(t_oracle);
-    const std::size_t far = std::size_t(std::max_element(d.begin(), d.end()) - d.begin());
-    return {s[far].p, d[far] / c_.diagonal};
+    return in;
   }
 
 private:
+  // How many of `samples[i]`, i in `indices`, lie `spacing` apart, taken in that order.
+  static std::size_t spread_count(const std::vector<Surface_sample>& samples, const std::vector<std::size_t>& indices, double spacing)
+  {
+    Point_hash_grid taken(spacing);
+    std::size_t n = 0;
+    for(const std::size_t i : indices)
+      if(!taken.has_point_within(samples[i].p, spacing)) {
+        taken.insert(samples[i].p);
+        ++n;
+      }
+    return n;
+  }
+
   // The mesher stopped without a mesh: the check fails (the fit ends as "mesh_check_failed" with its
   // best function) and the report says why, on one line.
   void record_mesher_failure(const std::string& why)
@@ -212,7 +321,7 @@ private:
     parallel_for_ranges(x_.size(), 256, [&](std::size_t b, std::size_t e) {
       for(std::size_t i = b; i < e; ++i) {
         const Value_and_gradient g = f(x_[i]);
-        const double gn = std::sqrt(g.gx * g.gx + g.gy * g.gy + g.gz * g.gz);
+        const double gn = g.gradient_norm();
         direction[i] = gn > 0 ? Vec3{{g.gx / gn, g.gy / gn, g.gz / gn}} : Vec3{{0, 0, 0}};
         cosine[i] = gn > 0 ? dot(direction[i], c_.sampler->normal(closest_[i].second)) : 1.0;
       }
@@ -258,6 +367,8 @@ private:
       if(vertex_found[k]) found.push_back(across[k]);
     return across;
   }
+
+  static constexpr std::size_t max_missed_probes = 512;  // the topology constraints' budget is smaller
 
   const Context& c_;
   const Fitting_measure<Oracle>& measure_;

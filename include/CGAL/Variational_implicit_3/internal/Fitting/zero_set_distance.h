@@ -48,7 +48,7 @@ template <class F>
 double zero_set_distance_bound(const F& f, const Vec3& p, const Vec3& normal, double reach, double precision, double crossing_gradient)
 {
   const Value_and_gradient g = f(p);
-  const double s = g.value > 0 ? -1.0 : 1.0, gn = std::sqrt(g.gx * g.gx + g.gy * g.gy + g.gz * g.gz);
+  const double s = g.value > 0 ? -1.0 : 1.0, gn = g.gradient_norm();
   double bound = std::numeric_limits<double>::infinity();
   if(!(gn > 0) || !(reach > 0)) return bound;
   const Vec3 directions[2] = {{{s * g.gx / gn, s * g.gy / gn, s * g.gz / gn}}, {{s * normal[0], s * normal[1], s * normal[2]}}};
@@ -59,7 +59,7 @@ double zero_set_distance_bound(const F& f, const Vec3& p, const Vec3& normal, do
       if((f.value(q) < 0) != (g.value < 0)) {
         const Vec3 zero = bisect(f, previous, q, precision);
         const Value_and_gradient gz = f(zero);
-        if(std::sqrt(gz.gx * gz.gx + gz.gy * gz.gy + gz.gz * gz.gz) >= crossing_gradient)
+        if(gz.gradient_norm() >= crossing_gradient)
           bound = (std::min)(bound, std::sqrt(squared_distance(p, zero)) + precision / 2);
         break;
       }

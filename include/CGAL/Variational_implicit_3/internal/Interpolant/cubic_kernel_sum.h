@@ -41,6 +41,8 @@ struct Value_and_gradient
 {
   double value, gx, gy, gz;
 
+  double gradient_norm() const { return std::sqrt(gx * gx + gy * gy + gz * gz); }
+
   friend Value_and_gradient operator+(const Value_and_gradient& a, const Value_and_gradient& b)
   {
     return {a.value + b.value, a.gx + b.gx, a.gy + b.gy, a.gz + b.gz};
