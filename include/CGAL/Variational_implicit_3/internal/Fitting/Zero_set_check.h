@@ -164,35 +164,32 @@ public:
     // Samples `spacing` apart are probed, farthest first: a tolerance, or as much more as keeps them
     // to max_missed_probes; the others take the verdict of the probed one within the spacing.
     double spacing = tol;
-    while(spread_count(in.samples, far, spacing) > max_missed_probes) spacing *= 2;
+    std::vector<std::size_t> probed;  // indices in in.samples; their positions are their ids in `taken`
+    Point_hash_grid taken = spread(in.samples, far, spacing, probed);
+    while(probed.size() > max_missed_probes) taken = spread(in.samples, far, spacing *= 2, probed);
     static constexpr std::array<double, 4> steps{{-2.0 / 3, -1.0 / 3, 1.0 / 3, 2.0 / 3}};  // tolerances
     struct Probe
     {
       Vec3 p;
-      std::size_t sample;  // the probed sample it belongs to
+      std::size_t sample;  // the probed sample it belongs to, by position in `probed`
       int side;            // along the normal: -1 behind, +1 in front; 0 along f's gradient
     };
     std::vector<Probe> probes;
-    std::size_t probed = 0;
-    Point_hash_grid taken(spacing);
-    for(std::size_t k = 0; k < far.size(); ++k) {
-      const Surface_sample& x = in.samples[far[k]];
-      if(taken.has_point_within(x.p, spacing)) continue;
-      taken.insert(x.p, probed);
+    for(std::size_t k = 0; k < probed.size(); ++k) {
+      const Surface_sample& x = in.samples[probed[k]];
       const Value_and_gradient g = f(x.p);
       const double gn = g.gradient_norm();
       for(double s : steps) {
-        probes.push_back(Probe{add_scaled(x.p, s * tol, x.n), probed, s < 0 ? -1 : 1});
-        if(gn > 0) probes.push_back(Probe{add_scaled(x.p, s * tol / gn, Vec3{{g.gx, g.gy, g.gz}}), probed, 0});
+        probes.push_back(Probe{add_scaled(x.p, s * tol, x.n), k, s < 0 ? -1 : 1});
+        if(gn > 0) probes.push_back(Probe{add_scaled(x.p, s * tol / gn, Vec3{{g.gx, g.gy, g.gz}}), k, 0});
       }
-      ++probed;
     }
     std::vector<Vec3> at(probes.size());
     for(std::size_t j = 0; j < probes.size(); ++j) at[j] = probes[j].p;
     const auto t_oracle = Clock::now();
     const auto answers = c_.oracle.queries(c_.user(at));
     c_.report.seconds_oracle += Context::seconds_since(t_oracle);
-    std::vector<char> inside_behind(probed, 0), outside_in_front(probed, 0);
+    std::vector<char> inside_behind(probed.size(), 0), outside_in_front(probed.size(), 0);
     std::vector<char> valid(probes.size(), 0);
     for(std::size_t j = 0; j < probes.size(); ++j) {
       const Probe& q = probes[j];
@@ -202,17 +199,16 @@ public:
       if(q.side < 0 && a.inside) inside_behind[q.sample] = 1;
       if(q.side > 0 && !a.inside) outside_in_front[q.sample] = 1;
     }
-    std::vector<char> followable(probed);
-    for(std::size_t k = 0; k < probed; ++k) followable[k] = inside_behind[k] && outside_in_front[k];
+    auto followable = [&](std::size_t k) { return inside_behind[k] && outside_in_front[k]; };
     for(std::size_t j = 0; j < probes.size(); ++j)
-      if(valid[j] && followable[probes[j].sample]) {
+      if(valid[j] && followable(probes[j].sample)) {
         const double d = CGAL::to_double(answers[j].distance) / c_.diagonal;
         m.topology_errors.emplace_back(probes[j].p, answers[j].inside ? -d : d);
       }
     for(const std::size_t i : far) {
       const Surface_sample& x = in.samples[i];
       const std::size_t k = taken.closest_within(x.p, spacing);
-      if(followable[k]) {
+      if(followable(k)) {
         m.missed_input.emplace_back(x.p, in.d[i]);
         m.max_error = (std::max)(m.max_error, in.d[i]);
       } else m.unfollowable_input.emplace_back(x.p, in.d[i]);
@@ -264,17 +260,21 @@ public:
   }
 
 private:
-  // How many of `samples[i]`, i in `indices`, lie `spacing` apart, taken in that order.
-  static std::size_t spread_count(const std::vector<Surface_sample>& samples, const std::vector<std::size_t>& indices, double spacing)
+  // `samples[i]`, i in `indices` in that order, each kept unless within `spacing` of one kept before
+  // (into `kept`, stopping once it holds more than max_missed_probes), and a grid of the kept ones
+  // whose ids are their positions in `kept`.
+  static Point_hash_grid spread(const std::vector<Surface_sample>& samples, const std::vector<std::size_t>& indices, double spacing,
+                                std::vector<std::size_t>& kept)
   {
     Point_hash_grid taken(spacing);
-    std::size_t n = 0;
-    for(const std::size_t i : indices)
-      if(!taken.has_point_within(samples[i].p, spacing)) {
-        taken.insert(samples[i].p);
-        ++n;
-      }
-    return n;
+    kept.clear();
+    for(const std::size_t i : indices) {
+      if(taken.has_point_within(samples[i].p, spacing)) continue;
+      taken.insert(samples[i].p, kept.size());
+      kept.push_back(i);
+      if(kept.size() > max_missed_probes) break;
+    }
+    return taken;
   }
 
   // The mesher stopped without a mesh: the check fails (the fit ends as "mesh_check_failed" with its
