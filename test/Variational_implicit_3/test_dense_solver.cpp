@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The dense solver on its own: growing the factorization batch by batch gives the answer of a
 // single solve; a raised cancel flag stops an extension, which the next solve finishes; coincident
-// points fall back to LU; the side conditions hold.
+// points fall back to LU; the side conditions hold; refinement stops at the caller's target.
 #include "interpolant_test_data.h"
 
 #include <CGAL/Variational_implicit_3/internal/Interpolant/Dense_cubic_rbf_solver.h>
@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <cmath>
 
 using CGAL::Variational_implicit_3::internal::Dense_cubic_rbf_solver;
 namespace VI = CGAL::Variational_implicit_3;
@@ -104,6 +105,31 @@ TEST(DenseSolver, SideConditionsHold)
   EXPECT_LT(std::abs(sx), 1e-12 * wabs);
   EXPECT_LT(std::abs(sy), 1e-12 * wabs);
   EXPECT_LT(std::abs(sz), 1e-12 * wabs);
+}
+
+// Refinement stops once the residual reaches the target: not at all for a target the first solve
+// meets, part of the way for one between the first and the fully refined residual. Offsets a
+// thousandth of the radius from the surface points make the factor lose digits, so that
+// refinement has something to do.
+TEST(DenseSolver, RefinementStopsAtTheResidualTarget)
+{
+  const varimp_test::Constraints c = varimp_test::sphere_signed_distance(600, 0.4, 4e-4);
+  auto solved = [&](double target) {
+    Dense_cubic_rbf_solver s;
+    s.set_residual_target(target);
+    add(s, c, 0, c.points.size());
+    s.solve();
+    return s.statistics();
+  };
+  const Dense_cubic_rbf_solver::Statistics full = solved(0), none = solved(1.0);
+  ASSERT_GE(full.refinement_steps, 1u) << "this system needs no refinement: the test says nothing";
+  EXPECT_EQ(none.refinement_steps, 0u);
+  EXPECT_GT(none.max_residual, full.max_residual);
+  const double between = std::sqrt(none.max_residual * full.max_residual);
+  const Dense_cubic_rbf_solver::Statistics part = solved(between);
+  EXPECT_GE(part.refinement_steps, 1u);
+  EXPECT_LE(part.refinement_steps, full.refinement_steps);
+  EXPECT_LE(part.max_residual, between);
 }
 
 // Two points a rounding error apart make the reduced matrix numerically singular for Cholesky; the

@@ -80,7 +80,8 @@ struct Fitting_topology
   /// Where the checked mesh's topology differs from the input's (when `kept` is false), up to 10
   /// points 2% of the diagonal apart, user coordinates: where f's sign was found wrong inside a part
   /// of the input thinner than the tolerance (a handle through a wall, a bridge across a gap), else
-  /// vertices of the mesh whose normal lies across the input's there; empty if there are neither.
+  /// vertices of the mesh whose normal lies across the input's there, else the places an earlier
+  /// check of the fit found; empty if there are none.
   std::vector<std::array<double, 3>> places;
 };
 
@@ -100,8 +101,9 @@ struct Fitting_report
   /// The largest distance from the input's samples and vertices to the returned mesh
   /// (`surface_points`, see `Fitting_options::mesh_check()`), relative to the diagonal; 0 without
   /// one. Of a converged fit, at most 1.25 tolerances (the mesh lies up to its facet distance from
-  /// the zero set) but where the input encloses no solid a third of a tolerance thick to follow, a
-  /// fold or a fin of no volume: there it may be larger, and `warnings` and `worst` say so and where.
+  /// the zero set) but where the input bounds no solid, or no gap, a third of a tolerance across (a
+  /// fold or a fin of no volume, a slit): there it may be larger, and `warnings` and `worst` say so
+  /// and where.
   /// Of a fit that stopped short, part of `max_error`.
   double input_to_mesh = 0;
   std::size_t sign_errors = 0;               ///< the result's sign errors

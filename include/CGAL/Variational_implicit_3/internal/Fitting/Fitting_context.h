@@ -78,6 +78,11 @@ struct Fitting_context
   // over fresh samples fluctuates around its limit, and aiming only at samples above the tolerance
   // leaves a long tail of iterations that each add a handful of points.
   static constexpr double select_fraction = 0.7;
+  // The dense solves refine their solution until the residual at the constraints is this fraction
+  // of the tolerance, not on to the rounding floor: the measurement judges f as it is, a residual
+  // that small moves its zero set by a thousandth of what the fit allows, and each refinement step
+  // reads the whole factor twice (0.3 s a round on beast at 19,000 centres, one thread).
+  static constexpr double residual_fraction = 1e-3;
 
   Fitting_context(const Oracle& o, const Fitting_options& opts, Fitting_report& r)
     : oracle(o), options(opts), report(r), start(Clock::now()), rng(opts.seed()), tol(opts.tolerance()), delta(opts.offset()),

@@ -58,6 +58,7 @@ public:
     : c_(oracle, options, report), mesher_(std::move(mesher)), selection_(c_), solver_(options.dense_limit())
   {
     solver_.set_cancel_flag(c_.stop.flag());
+    solver_.set_residual_target(Context::residual_fraction * c_.tol);
   }
 
   Cubic_rbf_model run()
@@ -271,14 +272,14 @@ private:
   }
 
   // A converged fit whose mesh the input lies farther from than a mesh check allows: only where the
-  // input encloses no solid to follow (Zero_set_check::measure_input()).
+  // input bounds no solid or gap a solid's surface can follow (Zero_set_check::measure_input()).
   void warn_of_unfollowable_input() const
   {
     Fitting_report& report = c_.report;
     if(!report.converged || !(report.input_to_mesh > Zero_set_check<Oracle>::missed_input_fraction * c_.tol)) return;
     std::ostringstream w;
-    w << "the input lies up to " << report.input_to_mesh << " of the diagonal from the mesh where it encloses no solid a third "
-      << "of the tolerance thick, a fold or a fin of no volume that the surface of a solid cannot follow (the worst places)";
+    w << "the input lies up to " << report.input_to_mesh << " of the diagonal from the mesh where it bounds no solid or gap a third "
+      << "of the tolerance across, which a solid's surface cannot follow (a fold or a fin of no volume, a slit; the worst places)";
     report.warnings.push_back(w.str());
   }
 

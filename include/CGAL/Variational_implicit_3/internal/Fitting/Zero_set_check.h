@@ -123,7 +123,9 @@ public:
   /// vertex within the tolerance of the input, so the distances pass it. The midpoints of the
   /// input's thin parts are probed (Thin_parts): where f's sign is not the oracle's, the probe
   /// becomes a topology error (a constraint with its exact signed distance), and the places
-  /// reported are where they lie (else the vertices whose normal lies across the input's).
+  /// reported are where they lie (else the vertices whose normal lies across the input's; else the
+  /// places of the last check that found any: two spheres a hundredth of a tolerance apart kept a
+  /// bridge that earlier checks' constraints had moved between the probes).
   void check_topology(const Current_function& f, Measurement& m)
   {
     const Fitting_topology t = topology_of(points_, triangles_);
@@ -133,6 +135,8 @@ public:
     const std::vector<Fitting_error_location> across = probe_across(f, m, found);
     thin_parts_.probe(f, m, found);
     for(const auto& l : c_.spread_worst(found.empty() ? across : std::move(found))) m.topology_places.push_back(l.point);
+    if(m.topology_places.empty()) m.topology_places = last_places_;
+    else last_places_ = m.topology_places;
   }
 
   /// The input against a checked mesh of f (user coordinates; into `m`): its samples' distances to
@@ -143,10 +147,11 @@ public:
   /// normal has the inside behind and the outside in front (the input bounds a solid a third of a
   /// tolerance thick there), the mesh misses a part a solid can follow: the sample raises
   /// `m.max_error` and goes into `m.missed_input`, and the probes' exact signed distances become
-  /// topology constraints. Elsewhere the input is a fold or a fin of no volume, or a wall thinner
-  /// than a third of a tolerance, which the surface of a solid cannot follow there (horse: two fins
-  /// at single vertices, 0.27% and 0.14% of the diagonal long, which every mesh missed, and whose
-  /// constraints only moved the fit's errors elsewhere): the sample goes into
+  /// topology constraints. Elsewhere the input is a fold or a fin of no volume, or a wall or a slit
+  /// narrower than a third of a tolerance, which the surface of a solid cannot follow there (horse:
+  /// two fins at single vertices, 0.27% and 0.14% of the diagonal long, which every mesh missed, and
+  /// whose constraints only moved the fit's errors elsewhere; beast: slits of its mouth, less than a
+  /// quarter of a tolerance wide, 0.36% deep): the sample goes into
   /// `m.unfollowable_input`, which the report states but which does not fail the check.
   void measure_input(const Current_function& f, const std::vector<std::array<double, 3>>& points,
                      const std::vector<std::array<std::size_t, 3>>& triangles, Measurement& m) const
@@ -376,6 +381,7 @@ private:
   bool keep_topology_;
   Thin_parts<Oracle> thin_parts_;
   std::string mesher_error_;  // mesher_error()
+  std::vector<std::array<double, 3>> last_places_;  // the last topology places found (check_topology())
   std::vector<std::array<double, 3>> points_;  // the last check's mesh
   std::vector<std::array<std::size_t, 3>> triangles_;
   std::vector<Vec3> x_;  // its vertices, normalized, and their closest points of the input

@@ -75,6 +75,10 @@ public:
     if(iterative_) iterative_->set_cancel_flag(flag);
   }
 
+  /// The residual at which the dense solver's refinement may stop (Dense_cubic_rbf_solver::
+  /// set_residual_target()); the iterative solver stops at its own tolerance.
+  void set_residual_target(double target) { dense_.set_residual_target(target); }
+
   /// \throws Invalid_input_error, Numerical_error as the dense solver; Interrupted_error once the
   /// cancel flag is raised during a solve.
   void solve()

@@ -25,7 +25,7 @@
 // build has them.
 //
 // Accuracy: the solution is refined against the full system (residuals by direct summation, O(N^2))
-// until the residual stops improving. Should Cholesky break down (numerically coincident points), the
+// until the residual stops improving, or reaches a target the caller may set. Should Cholesky break down (numerically coincident points), the
 // solver falls back to a partially pivoted LU of the full system, for this and later solves.
 
 #ifndef CGAL_VARIATIONAL_IMPLICIT_3_INTERNAL_DENSE_CUBIC_RBF_SOLVER_H
@@ -207,6 +207,11 @@ public:
   /// Cholesky of the new rows' own block, one call, is not split (a second for 5,000 new rows).
   void set_cancel_flag(const std::atomic<bool>* flag) { cancel_ = flag; }
 
+  /// Refinement stops once the largest residual is at most `target` (normalized units; 0, the
+  /// default: only once it stops improving). Each refinement step solves with the whole factor twice
+  /// and sums the residuals directly: 0.3 s at 19,000 constraints on one thread.
+  void set_residual_target(double target) { residual_target_ = target; }
+
   /// Bytes the factorization of `n` constraints needs (the dense factor, plus the full system for
   /// the LU fallback's worst case is not counted).
   static double bytes_for(std::size_t n) { return 8.0 * double(n) * double(n); }
@@ -239,7 +244,8 @@ public:
     double hmax = 0;
     for(double v : h_) hmax = (std::max)(hmax, std::abs(v));
     double best = residual(w, c, rhs);
-    for(int step = 0; step < 4 && best > 1e-15 * (std::max)(hmax, 1e-300); ++step) {
+    const double good_enough = (std::max)(residual_target_, 1e-15 * (std::max)(hmax, 1e-300));
+    for(int step = 0; step < 4 && best > good_enough; ++step) {
       solve_with_factor(rhs, dw, dc);
       std::vector<double> w2(N);
       for(std::size_t i = 0; i < N; ++i) w2[i] = w[i] + dw[i];
@@ -528,6 +534,7 @@ private:
   // are never written are never touched (first touch costs seconds per GB on virtual machines).
   Eigen::MatrixXd storage_;
   std::size_t capacity_hint_ = 0;
+  double residual_target_ = 0;  // set_residual_target()
   std::size_t factored_ = 0;
   static constexpr Eigen::Index extension_rows = 512;
   const std::atomic<bool>* cancel_ = nullptr;
