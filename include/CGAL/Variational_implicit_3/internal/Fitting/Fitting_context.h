@@ -79,9 +79,9 @@ struct Fitting_context
   // leaves a long tail of iterations that each add a handful of points.
   static constexpr double select_fraction = 0.7;
   // The dense solves refine their solution until the residual at the constraints is this fraction
-  // of the tolerance, not on to the rounding floor: the measurement judges f as it is, a residual
-  // that small moves its zero set by a thousandth of what the fit allows, and each refinement step
-  // reads the whole factor twice (0.3 s a round on beast at 19,000 centres, one thread).
+  // of the tolerance, not on to the rounding floor (Dense_cubic_rbf_solver::set_residual_target()
+  // says what a step costs): the measurement judges f as it is, and a residual that small moves its
+  // zero set by a thousandth of what the fit allows.
   static constexpr double residual_fraction = 1e-3;
 
   Fitting_context(const Oracle& o, const Fitting_options& opts, Fitting_report& r)

@@ -25,8 +25,9 @@
 // build has them.
 //
 // Accuracy: the solution is refined against the full system (residuals by direct summation, O(N^2))
-// until the residual stops improving, or reaches a target the caller may set. Should Cholesky break down (numerically coincident points), the
-// solver falls back to a partially pivoted LU of the full system, for this and later solves.
+// until the residual stops improving, or reaches a target the caller may set. Should Cholesky break
+// down (numerically coincident points), the solver falls back to a partially pivoted LU of the full
+// system, for this and later solves.
 
 #ifndef CGAL_VARIATIONAL_IMPLICIT_3_INTERNAL_DENSE_CUBIC_RBF_SOLVER_H
 #define CGAL_VARIATIONAL_IMPLICIT_3_INTERNAL_DENSE_CUBIC_RBF_SOLVER_H
