@@ -74,10 +74,11 @@ inline void mesh_zero_set_for_check(const Cubic_rbf_model& model, std::vector<st
 /// each hole) and components the input's (where they are not, probes beside the mesh find where f's
 /// sign is wrong and become constraints) — or at a cap; the report says which, and gives the
 /// topology of the input and of the checked mesh (`Fitting_report::topology`, with the places where
-/// they differ). Where the input has a topology to keep, its own samples count up to its holes'
-/// rims, and zero-set and volume points whose closest input point lies within 1% of the diagonal of
-/// a rim (over a hole, where the cap is free) do not; elsewhere the input's samples that close to a
-/// rim do not count either. Volume points that close to a rim, and volume samples whose winding
+/// they differ). Where the input has no inner sheets (faces with the inside on both sides), manifold
+/// or not, its own samples count up to its holes' rims, and zero-set and volume points whose closest
+/// input point lies within 1% of the diagonal of a rim (over a hole, where the cap is free) do not;
+/// elsewhere (a rim may run inside another part) the input's samples that close to a rim do not
+/// count either. Volume points that close to a rim, and volume samples whose winding
 /// number is ambiguous, never count: an open surface cannot be followed across its holes. An input
 /// whose every feature lies below the tolerance or the offset can give a function that encloses no
 /// volume: the report says so (`Fitting_report::encloses_volume` false, `max_error` infinite). The

@@ -23,12 +23,13 @@ inline const char* outcome_of(const CGAL::Variational_implicit_3::Fitting_report
   return r.converged ? "converged" : "not_converged";
 }
 
-/// What a fit's caller meshed after it (`varimp fit --mesh`): its size, how far its farthest vertex
-/// lies from the input (a fraction of the diagonal; caps over the input's holes included), and
-/// whether it is the mesh check's own mesh.
+/// What a fit's caller meshed after it (`varimp fit --mesh`): its size and topology, how far its
+/// farthest vertex lies from the input (a fraction of the diagonal; caps over the input's holes
+/// included), and whether it is the mesh check's own mesh.
 struct Written_mesh
 {
-  std::size_t vertices = 0, faces = 0;
+  std::size_t vertices = 0, faces = 0, components = 0;
+  long euler = 0;
   double max_distance = 0, seconds = 0;
   bool checked = false;
 };
@@ -111,8 +112,8 @@ inline Json report_json(const CGAL::Variational_implicit_3::Fitting_report& r, c
                        {"kept", optional_json(t.kept)},
                        {"places", places}};
   if(mesh)
-    j["mesh"] = Json{{"vertices", mesh->vertices}, {"faces", mesh->faces}, {"max_distance", mesh->max_distance},
-                     {"checked_mesh", mesh->checked}};
+    j["mesh"] = Json{{"vertices", mesh->vertices}, {"faces", mesh->faces}, {"euler", mesh->euler},
+                     {"components", mesh->components}, {"max_distance", mesh->max_distance}, {"checked_mesh", mesh->checked}};
   j["dropped_offsets"] = r.dropped_offsets;
   j["thin_pairs"] = r.thin_pairs;
   Json thickened = Json::array();

@@ -130,6 +130,17 @@ double largest_distance_to(const Oracle& oracle, const varimp::Mesh& mesh)
   return std::sqrt(d2);
 }
 
+// The Euler characteristic and components of `mesh`, into `written`.
+void record_topology(const varimp::Mesh& mesh, Written_mesh& written)
+{
+  std::vector<std::array<double, 3>> points;
+  std::vector<std::array<std::size_t, 3>> triangles;
+  VI::internal::triangle_arrays(mesh, points, triangles);
+  const auto t = VI::internal::analyze_soup(points.size(), [&](std::size_t i) { return points[i]; }, triangles);
+  written.euler = t.euler_characteristic(triangles.size());
+  written.components = t.number_of_components;
+}
+
 void write_report(const std::string& path, const VI::Fitting_report& r, const char* outcome, const Written_mesh* mesh,
                   double total_seconds)
 {
@@ -251,6 +262,7 @@ int run(const std::vector<std::string>& args)
       written.vertices = mesh.number_of_vertices();
       written.faces = mesh.number_of_faces();
       written.max_distance = largest_distance_to(oracle, mesh) / report.diagonal;
+      record_topology(mesh, written);
     } catch(const VI::Interrupted_error&) {
       interrupted = true;
     } catch(const VI::Invalid_input_error&) {  // the mesher found nothing: the result encloses nothing it can mesh
@@ -287,8 +299,9 @@ int run(const std::vector<std::string>& args)
               << " centres, max error " << report.max_error << " of the diagonal (target " << o.tolerance() << "), "
               << report.sign_errors << " sign errors, " << total << " s\n";
   if(!quiet && mesh_written) {
-    std::cerr << "mesh: " << written.vertices << " vertices, " << written.faces << " faces, every vertex within "
-              << written.max_distance << " of the diagonal of the input";
+    std::cerr << "mesh: " << written.vertices << " vertices, " << written.faces << " faces, Euler characteristic "
+              << written.euler << ", " << written.components << (written.components == 1 ? " component" : " components")
+              << ", every vertex within " << written.max_distance << " of the diagonal of the input";
     if(written.checked && report.input_to_mesh > 0)  // the check's mesh: the fit measured the input against it
       std::cerr << ", the input's samples and vertices within " << report.input_to_mesh << " of it";
     std::cerr << "\n";
@@ -296,6 +309,14 @@ int run(const std::vector<std::string>& args)
   if(!quiet && report.thickened > 0)
     std::cerr << "thickened: walls thinner than the tolerance at " << report.thickened << " surface points, their sheets moved outward by up to "
               << report.max_thickening << " of the diagonal (in the error above) — see \"thickening\" in the report\n";
+  // A mesh made after the fit (other criteria, or a fit stopped before its function was checked):
+  // its topology against a closed, manifold input's, which no check compared.
+  const VI::Mesh_facts& input = report.input;
+  if(!quiet && mesh_written && !written.checked && input.closed && input.manifold() && report.inner_triangles == 0 &&
+     (written.euler != input.euler_characteristic() || written.components != input.components))
+    std::cerr << "topology: the mesh written (not the mesh check's) has Euler characteristic " << written.euler
+              << ", components " << written.components << "; the input " << input.euler_characteristic() << ", "
+              << input.components << " (walls or gaps thinner than the tolerance?)\n";
   const VI::Fitting_topology& topology = report.topology;
   if(!quiet && topology.kept && !*topology.kept) {
     std::cerr << "topology: the checked mesh has Euler characteristic " << topology.result_euler << ", components "
@@ -342,7 +363,10 @@ const varimp::Register_command reg("fit",
    "      iterative (O(centres) memory); convergence is confirmed on the meshed zero set, every vertex\n"
    "      measured (--no-mesh-check: on samples only);\n"
    "      --mesh writes that mesh (or meshes again with the given criteria) and reports how far its\n"
-   "      farthest vertex lies from the input, caps over holes included (report: \"mesh\".\"max_distance\");\n"
+   "      farthest vertex lies from the input, caps over holes included, and its Euler characteristic and\n"
+   "      components (report: \"mesh\": \"max_distance\", \"euler\", \"components\");\n"
+   "      --time-budget bounds the fit; the meshing of --mesh comes after it where the fit stopped\n"
+   "      before a mesh check had meshed its function;\n"
    "      walls too thin for an offset are made thicker by moving each sheet outward by up to F\n"
    "      tolerances (--thickening, default 0.4; 0: never; report: \"thickening\");\n"
    "      on a terminal a progress line shows the last iteration and the phase running, with its seconds\n"

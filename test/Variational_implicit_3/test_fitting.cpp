@@ -609,6 +609,24 @@ TEST(Fitting, OpenInputGivesAClosedSurfaceThatFollowsItAwayFromTheHole)
     if(m.point(v).z() < 0.8) ASSERT_LT(truth.distance(m.point(v)), 3e-3 * r.diagonal) << m.point(v);
 }
 
+namespace {
+// The largest distances from the vertices of an open tube of height 2 (open_tube) to the mesh of f,
+// as fractions of `diagonal`: at its ends' rims, and elsewhere.
+std::pair<double, double> tube_rim_and_wall_distances(const Soup& tube, const Function& f, double diagonal)
+{
+  Mesh m;
+  VI::mesh_implicit_surface(f, m);
+  EXPECT_TRUE(CGAL::is_closed(m));
+  const VI::Mesh_oracle_3<Mesh> result(m);
+  double rim = 0, wall = 0;
+  for(const auto& p : tube.points) {
+    double& worst = std::abs(std::abs(p.z()) - 1.0) < 1e-9 ? rim : wall;
+    worst = (std::max)(worst, CGAL::to_double(result.distance(p)) / diagonal);
+  }
+  return {rim, wall};
+}
+} // namespace
+
 // The input's own surface is followed up to its holes' rims, where it must turn into the caps: an
 // open tube's ends. Before, samples within 1% of the diagonal of a rim did not count, and the tube's
 // rims lay 2.7 tolerances from the result.
@@ -624,15 +642,32 @@ TEST(Fitting, OpenInputIsFollowedUpToItsHolesRims)
   EXPECT_EQ(r.topology.input_holes, 2u);
   EXPECT_EQ(r.topology.result_euler, 2);  // capped at both ends: a sphere
   EXPECT_EQ(r.topology.kept, std::optional<bool>(true));
-  Mesh m;
-  VI::mesh_implicit_surface(f, m);
-  ASSERT_TRUE(CGAL::is_closed(m));
-  const VI::Mesh_oracle_3<Mesh> result(m);
-  double rim = 0, wall = 0;  // the largest distances from the input's vertices to the result
-  for(const auto& p : s.points) {
-    double& worst = std::abs(std::abs(p.z()) - 1.0) < 1e-9 ? rim : wall;
-    worst = (std::max)(worst, CGAL::to_double(result.distance(p)) / r.diagonal);
-  }
+  const auto [rim, wall] = tube_rim_and_wall_distances(s, f, r.diagonal);
+  EXPECT_LT(wall, 1.5 * tol);
+  EXPECT_LT(rim, 1.5 * tol);
+  RecordProperty("rim_in_tolerances", std::to_string(rim / tol));
+}
+
+// A pinched vertex changes nothing there: the same tube with two triangles of its middle row taken
+// out, which meet at one vertex only (two fans of faces around it: not manifold, so there is no
+// topology to keep), is still followed up to its ends' rims. Before, a non-manifold input's samples
+// within 1% of the diagonal of a rim did not count.
+TEST(Fitting, PinchedOpenInputIsFollowedUpToItsHolesRims)
+{
+  const int n = 32, m = 16;
+  Soup s = open_tube(1.0, 2.0, n, m);
+  // Quad (i, j) holds triangles 2 (i n + j) and 2 (i n + j) + 1; the first of quad (i, j) has
+  // corners (i, j), (i, j + 1), (i + 1, j + 1): those of quads (m/2 - 1, n - 1) and (m/2, 0) share
+  // the vertex (m/2, 0).
+  s.triangles.erase(s.triangles.begin() + 2 * ((m / 2 - 1) * n + n - 1));
+  s.triangles.erase(s.triangles.begin() + 2 * (m / 2) * n);
+  const double tol = 2e-3;
+  VI::Fitting_report r;
+  const Function f = fit(s, VI::Fitting_options().tolerance(tol), r);
+  EXPECT_TRUE(r.converged) << r.stop_reason;
+  EXPECT_GE(r.input.non_manifold_vertices, 1u);
+  EXPECT_FALSE(r.topology.kept.has_value());
+  const auto [rim, wall] = tube_rim_and_wall_distances(s, f, r.diagonal);
   EXPECT_LT(wall, 1.5 * tol);
   EXPECT_LT(rim, 1.5 * tol);
   RecordProperty("rim_in_tolerances", std::to_string(rim / tol));

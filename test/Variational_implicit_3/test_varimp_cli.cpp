@@ -124,6 +124,23 @@ TEST_F(Cli, FitWritesModelReportAndClosedMesh)
   EXPECT_LE(distance, 3e-3);
   EXPECT_EQ(j["mesh"]["checked_mesh"], true);
   EXPECT_NE(r.err.find("every vertex within"), std::string::npos) << r.err;
+  // Its topology as the report states it, and as the file gives it (V - E + F over its triangles).
+  std::istringstream off(off_text);
+  std::string header;
+  std::size_t nv = 0, nf = 0, ne = 0;
+  off >> header >> nv >> nf >> ne;
+  for(std::size_t i = 0; i < nv; ++i) off >> header >> header >> header;
+  std::set<std::pair<std::size_t, std::size_t>> edges;
+  for(std::size_t i = 0; i < nf; ++i) {
+    std::size_t k = 0, a = 0, b = 0, c = 0;
+    off >> k >> a >> b >> c;
+    ASSERT_EQ(k, 3u);
+    for(const auto& [u, v] : {std::pair{a, b}, std::pair{b, c}, std::pair{c, a}}) edges.insert({(std::min)(u, v), (std::max)(u, v)});
+  }
+  EXPECT_EQ(j["mesh"]["euler"], long(nv) - long(edges.size()) + long(nf));
+  EXPECT_EQ(j["mesh"]["euler"], 0);  // a torus
+  EXPECT_EQ(j["mesh"]["components"], 1);
+  EXPECT_NE(r.err.find("Euler characteristic 0, 1 component,"), std::string::npos) << r.err;
   // ... and the input was measured against it: within 1.25 tolerances (the mesh lies up to its facet
   // distance, a quarter tolerance, from the zero set).
   const double input_to_mesh = j["input_to_mesh"];

@@ -83,6 +83,9 @@ struct Soup_topology
   std::vector<double> component_scale;       ///< diagonal of the component's bounding box
   std::size_t boundary_edges = 0, boundary_loops = 0, manifold_edges = 0, non_manifold_edges = 0;
   std::size_t inconsistent_edges = 0, non_manifold_vertices = 0, edges = 0, vertices = 0;
+
+  /// V - E + F of the welded soup of `faces` triangles.
+  long euler_characteristic(std::size_t faces) const { return long(vertices) - long(edges) + long(faces); }
 };
 
 /// Analyses triangles `tris` over points whose coordinates `coords(i)` gives.

@@ -95,9 +95,10 @@ struct Fitting_context
   }
 
   /// Samples the input with `s` from now on, and marks its holes' rims. `surface_with_holes`: the
-  /// input is a surface the result must follow up to its rims (it has a topology to keep, see
-  /// Fitting_topology::kept); elsewhere a rim may run inside another part (the teapot's spout and
-  /// handle end in its body), and the samples near it do not count.
+  /// input is a surface the result must follow up to its rims (it has no inner sheets; manifold or
+  /// not: elephant-with-holes' 65 pinched vertices kept 7% of its area, near its 106 rims, from
+  /// counting, and its result up to 0.90% from it); elsewhere a rim may run inside another part (the
+  /// teapot's spout and handle end in its body, among inner faces), and the samples near it do not count.
   void set_sampler(const Surface_sampler& s, bool surface_with_holes)
   {
     sampler = &s;

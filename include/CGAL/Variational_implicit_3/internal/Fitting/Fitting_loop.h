@@ -79,12 +79,12 @@ public:
     if(std::find(separating.begin(), separating.end(), char(1)) == separating.end()) separating.clear();  // all, then
     const Surface_sampler sampler(c_.points, c_.oracle.triangles(), c_.oracle.triangle_signs(), separating);
     report.inner_triangles = c_.oracle.triangles().size() - sampler.number_of_separating_triangles();
-    // A few faces with the inside on both sides leave the solid's topology the surface's: two of
-    // horse's 97k, where four pairs of faces cross (1.6e-5 of its area), and two slivers of
-    // cheburashka's, which has no crossing (1.8e-6); the sheets of beast's limbs through its body
-    // (1.4e-3) do not.
-    const bool keep_topology = report.input.manifold() && sampler.total_area() - sampler.area() <= 1e-4 * sampler.total_area();
-    c_.set_sampler(sampler, keep_topology);
+    // A few faces with the inside on both sides leave the solid's topology the surface's (horse's two
+    // of 97k at four crossings, 1.6e-5 of its area; two slivers of cheburashka's), beast's limbs through
+    // its body (1.4e-3) do not. Without such sheets rims are followed; a manifold's topology is kept.
+    const bool no_inner_sheets = sampler.total_area() - sampler.area() <= 1e-4 * sampler.total_area(),
+               keep_topology = report.input.manifold() && no_inner_sheets;
+    c_.set_sampler(sampler, no_inner_sheets);
     measure_.emplace(c_);
     check_.emplace(c_, *measure_, std::move(mesher_), keep_topology);
     selection_.seed();

@@ -111,7 +111,7 @@ public:
     if(triangles.empty()) return t;
     const Soup_topology mesh = analyze_soup(points.size(), [&](std::size_t i) { return points[i]; }, triangles);
     t.result_meshed = true;
-    t.result_euler = long(mesh.vertices) - long(mesh.edges) + long(triangles.size());
+    t.result_euler = mesh.euler_characteristic(triangles.size());
     t.result_components = mesh.number_of_components;
     if(keep_topology_)
       t.kept = t.result_euler == t.input_euler + long(t.input_holes) && t.result_components == t.input_components;
