@@ -262,7 +262,12 @@ int run(const std::vector<std::string>& args)
       written.vertices = mesh.number_of_vertices();
       written.faces = mesh.number_of_faces();
       written.max_distance = largest_distance_to(oracle, mesh) / report.diagonal;
-      record_topology(mesh, written);
+      if(written.checked) {  // the mesh whose topology the fit reported
+        written.euler = report.topology.result_euler;
+        written.components = report.topology.result_components;
+      } else {
+        record_topology(mesh, written);
+      }
     } catch(const VI::Interrupted_error&) {
       interrupted = true;
     } catch(const VI::Invalid_input_error&) {  // the mesher found nothing: the result encloses nothing it can mesh
@@ -309,21 +314,23 @@ int run(const std::vector<std::string>& args)
   if(!quiet && report.thickened > 0)
     std::cerr << "thickened: walls thinner than the tolerance at " << report.thickened << " surface points, their sheets moved outward by up to "
               << report.max_thickening << " of the diagonal (in the error above) — see \"thickening\" in the report\n";
-  // A mesh made after the fit (other criteria, or a fit stopped before its function was checked):
-  // its topology against a closed, manifold input's, which no check compared.
-  const VI::Mesh_facts& input = report.input;
-  if(!quiet && mesh_written && !written.checked && input.closed && input.manifold() && report.inner_triangles == 0 &&
-     (written.euler != input.euler_characteristic() || written.components != input.components))
-    std::cerr << "topology: the mesh written (not the mesh check's) has Euler characteristic " << written.euler
-              << ", components " << written.components << "; the input " << input.euler_characteristic() << ", "
-              << input.components << " (walls or gaps thinner than the tolerance?)\n";
+  // Where the input has a topology to keep: the checked mesh's against it (the fit judged that
+  // mesh), and the written one's where it is another (other criteria, or a fit stopped before a
+  // check meshed its function), which no check judged.
   const VI::Fitting_topology& topology = report.topology;
-  if(!quiet && topology.kept && !*topology.kept) {
-    std::cerr << "topology: the checked mesh has Euler characteristic " << topology.result_euler << ", components "
-              << topology.result_components << "; the input " << topology.input_euler << ", " << topology.input_components;
+  auto tell_topology = [&](const char* mesh, long euler, std::size_t components) {
+    std::cerr << "topology: " << mesh << " has Euler characteristic " << euler << ", components " << components
+              << "; the input " << topology.input_euler << ", " << topology.input_components;
     if(topology.input_holes > 0)
       std::cerr << " (with a disc over each of its " << topology.input_holes << " holes: Euler characteristic "
                 << topology.input_euler + long(topology.input_holes) << ")";
+  };
+  if(!quiet && mesh_written && !written.checked && topology.to_keep && !topology.keeps(written.euler, written.components)) {
+    tell_topology("the mesh written (not the mesh check's)", written.euler, written.components);
+    std::cerr << " (walls or gaps thinner than the tolerance?)\n";
+  }
+  if(!quiet && topology.kept && !*topology.kept) {
+    tell_topology("the checked mesh", topology.result_euler, topology.result_components);
     if(!topology.places.empty())
       std::cerr << "; it differs near (" << topology.places.front()[0] << ", " << topology.places.front()[1] << ", "
                 << topology.places.front()[2] << ")";

@@ -77,6 +77,14 @@ struct Fitting_topology
   /// is a wrong topology too. Where it has one, a checked mesh that does not keep it does not
   /// converge (see `Fitting_options::mesh_check()`).
   std::optional<bool> kept;
+  /// Whether the input has a topology to keep (see `kept`), whether or not a mesh was checked.
+  bool to_keep = false;
+  /// Whether a mesh of Euler characteristic `euler` and `components` components has the topology
+  /// the input asks for where it has one to keep (see `kept`: with a disc over each hole).
+  bool keeps(long euler, std::size_t components) const
+  {
+    return euler == input_euler + long(input_holes) && components == input_components;
+  }
   /// Where the checked mesh's topology differs from the input's (when `kept` is false), up to 10
   /// points 2% of the diagonal apart, user coordinates: where f's sign was found wrong inside a part
   /// of the input thinner than the tolerance (a handle through a wall, a bridge across a gap), else

@@ -108,13 +108,13 @@ public:
     t.input_euler = c_.report.input.euler_characteristic();
     t.input_components = c_.report.input.components;
     t.input_holes = c_.report.input.boundary_loops;
+    t.to_keep = keep_topology_;
     if(triangles.empty()) return t;
     const Soup_topology mesh = analyze_soup(points.size(), [&](std::size_t i) { return points[i]; }, triangles);
     t.result_meshed = true;
     t.result_euler = mesh.euler_characteristic(triangles.size());
     t.result_components = mesh.number_of_components;
-    if(keep_topology_)
-      t.kept = t.result_euler == t.input_euler + long(t.input_holes) && t.result_components == t.input_components;
+    if(keep_topology_) t.kept = t.keeps(t.result_euler, t.result_components);
     return t;
   }
 
