@@ -76,7 +76,8 @@ inline void mesh_zero_set_for_check(const Cubic_rbf_model& model, std::vector<st
 /// topology of the input and of the checked mesh (`Fitting_report::topology`, with the places where
 /// they differ). Where the input has no inner sheets (faces with the inside on both sides), manifold
 /// or not, its own samples count up to its holes' rims, and zero-set and volume points whose closest
-/// input point lies within 1% of the diagonal of a rim (over a hole, where the cap is free) do not;
+/// input point lies within 1% of the diagonal of a rim (over a hole, where the cap is free) do not,
+/// nor do zero-set points whose winding number is ambiguous (the middle of a wide hole's cap);
 /// elsewhere (a rim may run inside another part) the input's samples that close to a rim do not
 /// count either. Volume points that close to a rim, and volume samples whose winding
 /// number is ambiguous, never count: an open surface cannot be followed across its holes. An input

@@ -79,6 +79,26 @@ inline Soup open_tube(double r, double h, int n, int m)
   return s;
 }
 
+/// Half an open tube: the part of a cylinder of radius r along the x axis (x in [0, length]) above
+/// the plane z = 0, n quads around and m along, split in two, facing away from the axis: a roof, one
+/// hole whose rim is its two lower edges and its two arched ends.
+inline Soup half_tube(double r, double length, int n, int m)
+{
+  Soup s;
+  for(int i = 0; i <= m; ++i)
+    for(int j = 0; j <= n; ++j) {
+      const double a = M_PI * j / n;
+      s.points.push_back(Kernel::Point_3(length * i / m, r * std::cos(a), r * std::sin(a)));
+    }
+  auto id = [&](int i, int j) { return std::size_t(i * (n + 1) + j); };
+  for(int i = 0; i < m; ++i)
+    for(int j = 0; j < n; ++j) {
+      s.triangles.push_back({{id(i, j), id(i + 1, j + 1), id(i + 1, j)}});
+      s.triangles.push_back({{id(i, j), id(i, j + 1), id(i + 1, j + 1)}});
+    }
+  return s;
+}
+
 /// A closed box [lo, hi], outward, n x n quads a face (split in two); its vertices are shared.
 inline Soup box(const Kernel::Point_3& lo, const Kernel::Point_3& hi, int n)
 {

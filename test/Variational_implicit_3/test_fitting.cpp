@@ -610,18 +610,27 @@ TEST(Fitting, OpenInputGivesAClosedSurfaceThatFollowsItAwayFromTheHole)
 }
 
 namespace {
-// The largest distances from the vertices of an open tube of height 2 (open_tube) to the mesh of f,
-// as fractions of `diagonal`: at its ends' rims, and elsewhere.
-std::pair<double, double> tube_rim_and_wall_distances(const Soup& tube, const Function& f, double diagonal)
+// The distances from the vertices of `s` to the mesh of f (closed), as fractions of `diagonal`.
+std::vector<double> vertex_distances_to_mesh(const Soup& s, const Function& f, double diagonal)
 {
   Mesh m;
   VI::mesh_implicit_surface(f, m);
   EXPECT_TRUE(CGAL::is_closed(m));
   const VI::Mesh_oracle_3<Mesh> result(m);
+  std::vector<double> d;
+  for(const auto& p : s.points) d.push_back(CGAL::to_double(result.distance(p)) / diagonal);
+  return d;
+}
+
+// The largest distances from the vertices of an open tube of height 2 (open_tube) to the mesh of f,
+// as fractions of `diagonal`: at its ends' rims, and elsewhere.
+std::pair<double, double> tube_rim_and_wall_distances(const Soup& tube, const Function& f, double diagonal)
+{
+  const std::vector<double> d = vertex_distances_to_mesh(tube, f, diagonal);
   double rim = 0, wall = 0;
-  for(const auto& p : tube.points) {
-    double& worst = std::abs(std::abs(p.z()) - 1.0) < 1e-9 ? rim : wall;
-    worst = (std::max)(worst, CGAL::to_double(result.distance(p)) / diagonal);
+  for(std::size_t i = 0; i < d.size(); ++i) {
+    double& worst = std::abs(std::abs(tube.points[i].z()) - 1.0) < 1e-9 ? rim : wall;
+    worst = (std::max)(worst, d[i]);
   }
   return {rim, wall};
 }
@@ -671,6 +680,27 @@ TEST(Fitting, PinchedOpenInputIsFollowedUpToItsHolesRims)
   EXPECT_LT(wall, 1.5 * tol);
   EXPECT_LT(rim, 1.5 * tol);
   RecordProperty("rim_in_tolerances", std::to_string(rim / tol));
+}
+
+// A hole as wide as the input: a roof (half an open tube) spans one rim, its lower edges and arched
+// ends, and the cap over it is the fit's own. The middle of that cap lies closer to the roof than
+// to the rim, with an ambiguous winding number, and beyond the open ends f is small where the
+// input is far: before, both counted, and the fit stalled at 21% of the diagonal after 8 rounds.
+TEST(Fitting, AHoleAsWideAsTheInputIsCappedFreely)
+{
+  const Soup s = half_tube(1.0, 3.0, 24, 24);
+  const double tol = 2e-3;
+  VI::Fitting_report r;
+  const Function f = fit(s, VI::Fitting_options().tolerance(tol), r);
+  EXPECT_TRUE(r.converged) << r.stop_reason;
+  EXPECT_EQ(r.input.boundary_loops, 1u);
+  EXPECT_EQ(r.topology.input_euler, 1);   // a disc
+  EXPECT_EQ(r.topology.result_euler, 2);  // closed by its cap
+  EXPECT_EQ(r.topology.kept, std::optional<bool>(true));
+  const std::vector<double> d = vertex_distances_to_mesh(s, f, r.diagonal);
+  const double farthest = *std::max_element(d.begin(), d.end());
+  EXPECT_LT(farthest, 1.5 * tol);
+  RecordProperty("input_to_mesh_in_tolerances", std::to_string(farthest / tol));
 }
 
 TEST(Fitting, SameSeedSameBitsAndThreadCountsAgree)

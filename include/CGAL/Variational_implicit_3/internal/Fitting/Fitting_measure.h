@@ -171,21 +171,26 @@ public:
 
   /// Points of the zero set, `x` normalized and `q` the same in user coordinates, measured against
   /// the input: the largest distance, and those beyond select_fraction * tol as zero-set errors
-  /// (sorted, worst first). Points whose closest input point is near a hole's rim do not count (the
-  /// zero set must close the hole). Returns the closest points.
+  /// (sorted, worst first). Points over a hole do not count (the zero set must close the hole): those
+  /// whose closest input point is near its rim, and, where the input is followed up to its rims, those
+  /// whose winding number is ambiguous. Returns the closest points.
   std::vector<typename Oracle::Point_and_triangle> zero_set_points(const std::vector<Vec3>& x, const std::vector<Point_3>& q,
                                                                    Measurement& m) const
   {
     const auto t_oracle = Clock::now();
     const auto closest = c_.oracle.closest_points(q);
-    const auto inside = c_.oracle.are_inside(q);
+    const auto w = c_.oracle.oriented_winding_numbers(q);
     c_.report.seconds_oracle += Context::seconds_since(t_oracle);
+    // The middle of a wide hole's cap can lie nearer the input elsewhere than the rim (a cap that
+    // sags into a cup's mouth is nearer the cup's wall), where the winding number, falling off like
+    // a soap film across the hole, is ambiguous. Counted, such points stalled CGAL's holes.off at
+    // 11% of the diagonal: their constraints, signed by a winding number near 1/2, pushed the cap about.
     for(std::size_t i = 0; i < q.size(); ++i) {
       const Vec3 p = c_.normalize(closest[i].first);
-      if(c_.near_rim(p)) continue;
+      if(c_.near_rim(p) || (c_.follow_rims && Oracle::is_ambiguous(w[i]))) continue;
       const double d = std::sqrt(squared_distance(x[i], p));
       m.max_zero_set_error = (std::max)(m.max_zero_set_error, d);
-      if(d > Context::select_fraction * c_.tol) m.zero_set_errors.push_back({x[i], inside[i] ? -d : d, d});
+      if(d > Context::select_fraction * c_.tol) m.zero_set_errors.push_back({x[i], w[i] >= 0.5 ? -d : d, d});
     }
     std::stable_sort(m.zero_set_errors.begin(), m.zero_set_errors.end(),
                      [](const Validation_grid::Disagreement& a, const Validation_grid::Disagreement& b) { return a.error > b.error; });
@@ -207,25 +212,31 @@ private:
     drop_over_holes(m.sign_errors);
     m.grid_sign_errors = m.sign_errors.size();
     m.weak_nodes = grid_->weak_nodes(at_nodes, c_.delta);
+    drop_over_holes(m.weak_nodes);  // a cap comes closer than the input: f is small there by right
     for(const auto& e : m.weak_nodes)  // f below a quarter of the distance (capped at the offset)
       if(e.error > 0.25 * (std::min)(std::abs(e.signed_distance), c_.delta)) ++m.barely_signed;
     measure_zero_set(f, at_nodes, m);
     c_.report.seconds_evaluate += Context::seconds_since(t_eval);
   }
 
-  // Where the input is followed up to its rims (follow_rims), drops the sign errors over a hole,
-  // those whose closest input point lies near its rim: there the inside is the cap's to choose (a
-  // point near the rim itself never counts, see near_rim()). The winding number over a hole falls
-  // off like a soap film spanning it; holding the function to it would make the cap meet the input
-  // at an edge, which the input, followed up to its rim, cannot turn smoothly (an open tube stalled
-  // at 1.04 tolerances).
-  void drop_over_holes(std::vector<std::pair<Vec3, double>>& errors) const
+  // Where the input is followed up to its rims (follow_rims), drops the sign errors and weak nodes
+  // over a hole, those whose closest input point lies near its rim: there the inside is the cap's to
+  // choose (a point near the rim itself never counts, see near_rim()), and so is how far from the
+  // zero set a point lies (CGAL's half-cylinder roof `cylinder.off`, whose first function was
+  // within half the tolerance, stalled on nodes beyond its open ends where f was near 0). The
+  // winding number over a hole falls off like a soap film spanning it; holding the function to it
+  // would make the cap meet the input at an edge, which the input, followed up to its rim, cannot
+  // turn smoothly (an open tube stalled at 1.04 tolerances).
+  static const Vec3& point_of(const std::pair<Vec3, double>& e) { return e.first; }
+  static const Vec3& point_of(const Validation_grid::Disagreement& e) { return e.p; }
+  template <class Error>
+  void drop_over_holes(std::vector<Error>& errors) const
   {
     if(!c_.follow_rims || errors.empty()) return;
     const auto t_oracle = Clock::now();
     std::vector<Vec3> p;
     p.reserve(errors.size());
-    for(const auto& e : errors) p.push_back(e.first);
+    for(const auto& e : errors) p.push_back(point_of(e));
     const auto closest = c_.oracle.closest_points(c_.user(p));
     std::size_t kept = 0;
     for(std::size_t i = 0; i < errors.size(); ++i)
