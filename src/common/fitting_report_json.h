@@ -107,6 +107,8 @@ inline Json report_json(const CGAL::Variational_implicit_3::Fitting_report& r, c
   j["topology"] = Json{{"input_euler", t.input_euler},
                        {"input_components", t.input_components},
                        {"input_holes", t.input_holes},
+                       {"union_euler", optional_json(t.union_euler)},
+                       {"union_components", optional_json(t.union_components)},
                        {"result_euler", t.result_meshed ? Json(t.result_euler) : Json(nullptr)},
                        {"result_components", t.result_meshed ? Json(t.result_components) : Json(nullptr)},
                        {"kept", optional_json(t.kept)},

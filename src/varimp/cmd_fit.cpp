@@ -324,6 +324,8 @@ int run(const std::vector<std::string>& args)
     if(topology.input_holes > 0)
       std::cerr << " (with a disc over each of its " << topology.input_holes << " holes: Euler characteristic "
                 << topology.input_euler + long(topology.input_holes) << ")";
+    if(topology.union_euler)
+      std::cerr << " (its crossing sheets' union, the solid's surface: " << *topology.union_euler << ", " << *topology.union_components << ")";
   };
   if(!quiet && mesh_written && !written.checked && topology.to_keep && !topology.keeps(written.euler, written.components)) {
     tell_topology("the mesh written (not the mesh check's)", written.euler, written.components);

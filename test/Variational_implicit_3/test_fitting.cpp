@@ -216,6 +216,50 @@ TEST(Fitting, ThinGapBetweenTwoPartsStaysOpen)
   EXPECT_EQ(euler(m), 4);
 }
 
+// A torus and a ball through its tube: a closed manifold whose sheets cross. As a surface it has two
+// components and Euler characteristic 2 (0 + 2); the solid it bounds is one ring (0, one
+// component), whose topology the checked meshes keep: the autorefined union's, not the sheets'.
+// Without it, such inputs kept no topology at all (CGAL's camel converged with 11 stray handles).
+// The tolerance is coarse because the crossings are concave creases, which an r^3 sum rounds.
+TEST(Fitting, CrossingSheetsKeepTheTopologyOfTheirUnion)
+{
+  const Soup ring = merged(torus(1.0, 0.3, 48, 16), sphere(0.5, 24, Kernel::Point_3(1, 0, 0)));
+  VI::Fitting_report r;
+  const Function f = fit(ring, VI::Fitting_options().tolerance(1e-2), r);
+  EXPECT_TRUE(r.converged) << r.stop_reason << " max error " << r.max_error;
+  EXPECT_GT(r.inner_triangles, 0u);  // the torus inside the ball and the ball inside the torus
+  EXPECT_EQ(r.topology.input_euler, 2);
+  EXPECT_EQ(r.topology.input_components, 2u);
+  ASSERT_TRUE(r.topology.union_euler.has_value());
+  EXPECT_EQ(*r.topology.union_euler, 0);
+  EXPECT_EQ(r.topology.union_components, std::optional<std::size_t>(1));
+  EXPECT_TRUE(r.topology.to_keep);
+  ASSERT_TRUE(r.topology.kept.has_value());
+  EXPECT_TRUE(*r.topology.kept) << "Euler " << r.topology.result_euler << ", components " << r.topology.result_components;
+  EXPECT_FALSE(r.topology.keeps(2, 2));  // the sheets' own topology is not the solid's
+  Mesh m;
+  VI::mesh_implicit_surface(f, m);
+  EXPECT_EQ(components(m), 1u);
+  EXPECT_EQ(long(m.number_of_vertices()) - long(m.number_of_edges()) + long(m.number_of_faces()), 0);
+  EXPECT_LT(f(Kernel::Point_3(1, 0, 0.45)), 0);  // inside the ball, outside the torus's tube
+}
+
+// Three bars of one width crossing (a jack): where they cross, faces of two bars lie in one plane,
+// which CGAL 5.5's autorefinement does not resolve (nor triple crossings: beast). The union's
+// topology is then unknown, and the fit keeps none rather than a wrong one.
+TEST(Fitting, SheetsTheAutorefinementCannotResolveKeepNoTopology)
+{
+  const Soup jack = merged(merged(box(Kernel::Point_3(-1, -0.2, -0.2), Kernel::Point_3(1, 0.2, 0.2), 4),
+                                  box(Kernel::Point_3(-0.2, -1, -0.2), Kernel::Point_3(0.2, 1, 0.2), 4)),
+                           box(Kernel::Point_3(-0.2, -0.2, -1), Kernel::Point_3(0.2, 0.2, 1), 4));
+  VI::Fitting_report r;
+  fit(jack, VI::Fitting_options().tolerance(2e-2).max_iterations(2), r);
+  EXPECT_GT(r.inner_triangles, 0u);
+  EXPECT_FALSE(r.topology.union_euler.has_value());
+  EXPECT_FALSE(r.topology.to_keep);
+  EXPECT_FALSE(r.topology.kept.has_value());
+}
+
 // Two spheres a hundredth of a tolerance apart: constraints cannot keep a gap that thin open, and
 // the fit must say so rather than converge: the topology not kept, the fit not converged, and a
 // place at the gap.
@@ -488,7 +532,7 @@ TEST(ZeroSetCheck, InputMissedWhereASolidCanFollowItFailsTheCheck)
   const VI::internal::Surface_sampler sampler(c.points, oracle.triangles(), oracle.triangle_signs());
   c.set_sampler(sampler, false);
   VI::internal::Fitting_measure<Oracle> measure(c);
-  VI::internal::Zero_set_check<Oracle> check(c, measure, first_ball, false);
+  VI::internal::Zero_set_check<Oracle> check(c, measure, first_ball, VI::internal::Topology_to_keep());
   VI::Cubic_rbf_model model;  // f = 0: the probes go along the input's normals only
   model.tolerance = tol;
   VI::internal::Measurement m;

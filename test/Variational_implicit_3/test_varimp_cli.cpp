@@ -109,8 +109,9 @@ TEST_F(Cli, FitWritesModelReportAndClosedMesh)
   EXPECT_EQ(j["stop_reason"], "converged");
   for(const char* key : {"oracle", "solve", "evaluate", "mesh", "total"}) EXPECT_TRUE(j["seconds"][key].is_number()) << key;
   // The torus's topology, kept by the checked mesh of the last iteration.
-  EXPECT_EQ(j["topology"], nlohmann::json::parse(R"({"input_euler": 0, "input_components": 1, "input_holes": 0, "result_euler": 0,
-                                                      "result_components": 1, "kept": true, "places": []})"));
+  EXPECT_EQ(j["topology"], nlohmann::json::parse(R"({"input_euler": 0, "input_components": 1, "input_holes": 0, "union_euler": null,
+                                                      "union_components": null, "result_euler": 0, "result_components": 1,
+                                                      "kept": true, "places": []})"));
   EXPECT_EQ(j["iterations"].back()["mesh_checked"], true);
   EXPECT_EQ(j["iterations"].back()["topology_kept"], true);
   // The keys come in the order the report writes them, the input's facts first.

@@ -71,7 +71,8 @@ struct Fitting_topology
   /// separates its inside from its outside (the faces with the inside on both sides,
   /// `Fitting_report::inner_triangles`, at most 0.01% of its area: a few crossing faces leave the
   /// solid's topology the surface's); the sheets of a self-intersecting or overlapping input count
-  /// as given, not as the solid they bound. A closed input's Euler characteristic is kept as it is;
+  /// as given, not as the solid they bound, except where a closed manifold's crossing sheets can be
+  /// resolved (`union_euler`). A closed input's Euler characteristic is kept as it is;
   /// an open one's is kept as if a disc closed each hole (`input_euler + input_holes`): the result
   /// closes each hole by a cap, and a cap that is not a disc (a handle or a tunnel across the hole)
   /// is a wrong topology too. Where it has one, a checked mesh that does not keep it does not
@@ -79,10 +80,20 @@ struct Fitting_topology
   std::optional<bool> kept;
   /// Whether the input has a topology to keep (see `kept`), whether or not a mesh was checked.
   bool to_keep = false;
+  /// Where the input is closed and manifold but its sheets cross (faces with the inside on both
+  /// sides: legs through one another, knees that touch), the Euler characteristic of the surface of
+  /// the solid they bound, which the result keeps in place of the input's: their union, cut along
+  /// the crossings by CGAL's autorefinement, without the patches inside the solid. Empty where the
+  /// sheets do not cross or the autorefinement cannot resolve them (triple crossings; the input
+  /// then has no topology to keep).
+  std::optional<long> union_euler;
+  std::optional<std::size_t> union_components; ///< that surface's connected components (see `union_euler`)
   /// Whether a mesh of Euler characteristic `euler` and `components` components has the topology
-  /// the input asks for where it has one to keep (see `kept`: with a disc over each hole).
+  /// the input asks for where it has one to keep (see `kept`: with a disc over each hole, or the
+  /// union's, `union_euler`).
   bool keeps(long euler, std::size_t components) const
   {
+    if(union_euler) return euler == *union_euler && components == *union_components;
     return euler == input_euler + long(input_holes) && components == input_components;
   }
   /// Where the checked mesh's topology differs from the input's (when `kept` is false), up to 10

@@ -8,7 +8,7 @@
 //   Surface_sampler.h         samples of the input: random points, vertices, creases, rims
 //   Fitting_measure.h         a function measured both ways (Measurement.h: what it says)
 //   Validation_grid.h         the grid of exact signed distances the measurement evaluates
-//   Zero_set_check.h          the mesh check: distances and topology (Thin_parts.h: its probes)
+//   Zero_set_check.h          the mesh check: distances, topology (its probes: Thin_parts.h; which: topology_to_keep.h)
 //   Constraint_selection.h    the seed and the constraints added after each measurement
 //   Measurement.h             the stopping rules: passes(), score_of(), stalled()
 //   check_fitting_options.h   options and memory, checked before any work
@@ -31,6 +31,7 @@
 #include <CGAL/Variational_implicit_3/internal/Fitting/Zero_set_check.h>
 #include <CGAL/Variational_implicit_3/internal/Fitting/check_fitting_options.h>
 #include <CGAL/Variational_implicit_3/internal/Fitting/separating_triangles.h>
+#include <CGAL/Variational_implicit_3/internal/Fitting/topology_to_keep.h>
 #include <CGAL/Variational_implicit_3/internal/Interpolant/Cubic_rbf_solver.h>
 #include <CGAL/Variational_implicit_3/internal/thread_limit.h>
 
@@ -81,12 +82,11 @@ public:
     report.inner_triangles = c_.oracle.triangles().size() - sampler.number_of_separating_triangles();
     // A few faces with the inside on both sides leave the solid's topology the surface's (horse's two
     // of 97k at four crossings, 1.6e-5 of its area; two slivers of cheburashka's), beast's limbs through
-    // its body (1.4e-3) do not. Without such sheets rims are followed; a manifold's topology is kept.
-    const bool no_inner_sheets = sampler.total_area() - sampler.area() <= 1e-4 * sampler.total_area(),
-               keep_topology = report.input.manifold() && no_inner_sheets;
+    // its body (1.4e-3) do not. Without such sheets rims are followed (the topology kept: topology_to_keep.h).
+    const bool no_inner_sheets = sampler.total_area() - sampler.area() <= 1e-4 * sampler.total_area();
     c_.set_sampler(sampler, no_inner_sheets);
     measure_.emplace(c_);
-    check_.emplace(c_, *measure_, std::move(mesher_), keep_topology);
+    check_.emplace(c_, *measure_, std::move(mesher_), topology_to_keep(c_, sampler, no_inner_sheets));
     selection_.seed();
     report.seconds_oracle += Context::seconds_since(t_oracle);
 

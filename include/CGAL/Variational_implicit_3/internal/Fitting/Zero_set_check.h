@@ -13,6 +13,7 @@
 #include <CGAL/Variational_implicit_3/internal/Fitting/Fitting_measure.h>
 #include <CGAL/Variational_implicit_3/internal/Fitting/Measurement.h>
 #include <CGAL/Variational_implicit_3/internal/Fitting/Thin_parts.h>
+#include <CGAL/Variational_implicit_3/internal/Fitting/topology_to_keep.h>
 #include <CGAL/Variational_implicit_3/internal/Point_hash_grid.h>
 #include <CGAL/Variational_implicit_3/internal/Soup_topology.h>
 #include <CGAL/Variational_implicit_3/internal/parallel.h>
@@ -45,9 +46,9 @@ public:
   /// up to a quarter tolerance (its facet distance) from the zero set it approximates.
   static constexpr double missed_input_fraction = 1.25;
 
-  /// `keep_topology`: the input has a topology the checked meshes must keep (Fitting_topology::kept).
-  Zero_set_check(const Context& context, const Fitting_measure<Oracle>& measure, Zero_set_mesher mesher, bool keep_topology)
-    : c_(context), measure_(measure), mesher_(std::move(mesher)), keep_topology_(keep_topology), thin_parts_(context)
+  /// `keep`: the topology the checked meshes must keep, if any (Fitting_topology::kept).
+  Zero_set_check(const Context& context, const Fitting_measure<Oracle>& measure, Zero_set_mesher mesher, const Topology_to_keep& keep)
+    : c_(context), measure_(measure), mesher_(std::move(mesher)), keep_(keep), thin_parts_(context)
   {}
 
   /// Whether there is a mesh check at all.
@@ -108,13 +109,17 @@ public:
     t.input_euler = c_.report.input.euler_characteristic();
     t.input_components = c_.report.input.components;
     t.input_holes = c_.report.input.boundary_loops;
-    t.to_keep = keep_topology_;
+    t.to_keep = keep_.keep;
+    if(keep_.of_union) {
+      t.union_euler = keep_.union_euler;
+      t.union_components = keep_.union_components;
+    }
     if(triangles.empty()) return t;
     const Soup_topology mesh = analyze_soup(points.size(), [&](std::size_t i) { return points[i]; }, triangles);
     t.result_meshed = true;
     t.result_euler = mesh.euler_characteristic(triangles.size());
     t.result_components = mesh.number_of_components;
-    if(keep_topology_) t.kept = t.keeps(t.result_euler, t.result_components);
+    if(keep_.keep) t.kept = t.keeps(t.result_euler, t.result_components);
     return t;
   }
 
@@ -378,7 +383,7 @@ private:
   const Context& c_;
   const Fitting_measure<Oracle>& measure_;
   Zero_set_mesher mesher_;
-  bool keep_topology_;
+  Topology_to_keep keep_;
   Thin_parts<Oracle> thin_parts_;
   std::string mesher_error_;  // mesher_error()
   std::vector<std::array<double, 3>> last_places_;  // the last topology places found (check_topology())
