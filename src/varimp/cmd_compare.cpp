@@ -8,7 +8,8 @@
 // distance, which works on soups as well as on valid meshes; this is what
 // PMP::approximate_Hausdorff_distance does (random sampling + AABB tree), without requiring a valid
 // polygon mesh. Topology (Euler characteristic, components, closedness) is counted after welding
-// exactly-coincident vertices. With --away-from-holes R the Hausdorff distances are also given without
+// exactly-coincident vertices; where REF is closed but its sheets cross, the topology OTHER should have is the
+// solid's they bound, as the fit judges it (internal/union_topology.h). With --away-from-holes R the Hausdorff distances are also given without
 // what lies within R of REF's holes (its boundary edges): REF's points there, and OTHER's points whose
 // closest point of REF is there — the caps that close REF's holes, the rule the fit judges itself by.
 #include "cli.h"
@@ -21,6 +22,8 @@
 #include <CGAL/Variational_implicit_3/read_triangle_soup.h>
 #include <CGAL/Variational_implicit_3/internal/Point_hash_grid.h>
 #include <CGAL/Variational_implicit_3/internal/Fitting/Surface_sampler.h>
+#include <CGAL/Variational_implicit_3/internal/Fitting/separating_triangles.h>
+#include <CGAL/Variational_implicit_3/internal/union_topology.h>
 #include <CGAL/Variational_implicit_3/internal/parallel.h>
 #include <CGAL/Variational_implicit_3/internal/thread_limit.h>
 
@@ -28,6 +31,7 @@
 #include <cmath>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 namespace {
 
@@ -122,11 +126,36 @@ Distances distances(const std::vector<K::Point_3>& samples, const Oracle& to, co
   return r;
 }
 
-// Whether OTHER has REF's Euler characteristic and components, as JSON: null where REF is open or
-// non-manifold (its topology is then not a surface's to keep).
-varimp::Json topology_kept(const VI::Mesh_facts& ref, const VI::Mesh_facts& other)
+// Where REF is a closed manifold whose sheets cross (faces with the inside on both sides take more
+// than the fit allows), the topology of the solid they bound, as the fit judges it
+// (internal/union_topology.h); empty elsewhere, or where the autorefinement cannot resolve them.
+std::optional<VI::internal::Union_topology> solid_topology(const Oracle& ref, const VI::Mesh_facts& facts, double diag)
+{
+  if(!facts.closed_manifold()) return std::nullopt;
+  std::vector<VI::internal::Vec3> points;  // scaled to a unit diagonal, as the fit's
+  for(const K::Point_3& p : ref.points()) points.push_back({{p.x() / diag, p.y() / diag, p.z() / diag}});
+  const auto user = [diag](const VI::internal::Vec3& u) { return K::Point_3(u[0] * diag, u[1] * diag, u[2] * diag); };
+  const std::vector<char> separating = VI::internal::separating_triangles(ref, points, user, 0.05 * 1e-3);  // the fit's at its default tolerance
+  double total = 0, bounding = 0;
+  for(std::size_t t = 0; t < separating.size(); ++t) {
+    const auto& tr = ref.triangles()[t];
+    const double a = 0.5 * VI::internal::norm(VI::internal::cross(VI::internal::sub(points[tr[1]], points[tr[0]]),
+                                                                  VI::internal::sub(points[tr[2]], points[tr[0]])));
+    total += a;
+    bounding += separating[t] ? a : 0.0;
+  }
+  if(total - bounding <= VI::internal::inner_sheets_area * total) return std::nullopt;
+  return VI::internal::union_topology(points, VI::internal::oriented_triangles(ref.triangles(), ref.triangle_signs()), bounding, total);
+}
+
+// Whether OTHER has REF's Euler characteristic and components (or those of the solid REF's crossing
+// sheets bound, `solid`), as JSON: null where REF is open or non-manifold (its topology is then not
+// a surface's to keep).
+varimp::Json topology_kept(const VI::Mesh_facts& ref, const std::optional<VI::internal::Union_topology>& solid,
+                           const VI::Mesh_facts& other)
 {
   if(!ref.closed_manifold()) return nullptr;
+  if(solid) return solid->euler == other.euler_characteristic() && solid->components == other.components;
   return ref.euler_characteristic() == other.euler_characteristic() && ref.components == other.components;
 }
 
@@ -151,6 +180,7 @@ int run(const std::vector<std::string>& args)
   const std::vector<K::Point_3> ref_samples = surface_samples(ref, std::size_t(n));
   const std::vector<K::Point_3> other_samples = surface_samples(other, std::size_t(n));
   const std::unique_ptr<Rim> rim = away > 0 ? std::make_unique<Rim>(ref, away * diag) : nullptr;
+  const std::optional<VI::internal::Union_topology> solid = solid_topology(ref_oracle, ref.facts, diag);
   const Distances r2o = distances(ref_samples, other_oracle, rim.get(), false);
   const Distances o2r = distances(other_samples, ref_oracle, rim.get(), true);
 
@@ -163,7 +193,9 @@ int run(const std::vector<std::string>& args)
                  {"euler_other", other.facts.euler_characteristic()},
                  {"components_ref", ref.facts.components},
                  {"components_other", other.facts.components},
-                 {"topology_kept", topology_kept(ref.facts, other.facts)},
+                 {"union_euler_ref", solid ? varimp::Json(solid->euler) : varimp::Json(nullptr)},
+                 {"union_components_ref", solid ? varimp::Json(solid->components) : varimp::Json(nullptr)},
+                 {"topology_kept", topology_kept(ref.facts, solid, other.facts)},
                  {"closed_ref", ref.facts.closed},
                  {"closed_other", other.facts.closed},
                  {"faces_ref", ref.facts.faces},
@@ -185,7 +217,10 @@ const varimp::Register_command reg("compare",
    "      JSON: two-sided Hausdorff and mean distances (fractions of REF's diagonal, from every vertex plus\n"
    "      about N area-uniform points per surface, default 200000), Euler characteristic, components,\n"
    "      closedness (after welding coincident vertices), and topology_kept (both agree; null where REF\n"
-   "      is open or non-manifold); works on broken meshes (soups) too.\n"
+   "      is open or non-manifold); where REF is closed but its sheets cross, union_euler_ref and\n"
+   "      union_components_ref give the topology of the solid they bound (CGAL's autorefinement, null\n"
+   "      where it cannot resolve them), which topology_kept then asks of OTHER; works on broken meshes\n"
+   "      (soups) too.\n"
    "      --away-from-holes R adds both Hausdorff distances without what lies within R (a fraction of\n"
    "      REF's diagonal) of REF's boundary edges: REF's points there and OTHER's points whose closest\n"
    "      point of REF is there (the caps over REF's holes)",

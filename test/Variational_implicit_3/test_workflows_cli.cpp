@@ -111,6 +111,25 @@ TEST_F(Workflow, CompareReadsBrokenMeshesAsSoups)
   EXPECT_LT(json_value(json, "hausdorff_ref_to_other"), 0.1);
 }
 
+TEST_F(Workflow, CompareJudgesCrossingSheetsByTheSolidTheyBound)
+{
+  // REF: a torus and a ball through its tube in one mesh, two closed surfaces (Euler 0 + 2) that
+  // cross; the solid they bound is one ring (Euler 0), which is the topology OTHER must have.
+  const std::string ref = off("ring.off", merged(torus(1.0, 0.3, 48, 16), sphere(0.5, 24, Kernel::Point_3(1, 0, 0))));
+  const std::string ring = off("torus.off", torus(1.0, 0.3, 48, 16));
+  const std::string json = compare(ref, ring);
+  EXPECT_EQ(json_value(json, "euler_ref"), 2);
+  EXPECT_EQ(json_value(json, "components_ref"), 2);
+  EXPECT_EQ(json_value(json, "union_euler_ref"), 0) << json;
+  EXPECT_EQ(json_value(json, "union_components_ref"), 1) << json;
+  EXPECT_NE(json.find("\"topology_kept\": true"), std::string::npos) << json;
+  const std::string itself = compare(ref, ref);  // the crossing sheets are not the solid's surface
+  EXPECT_NE(itself.find("\"topology_kept\": false"), std::string::npos) << itself;
+  const std::string clean = compare(ring, ring);  // nothing crosses: no union, the surface's own topology
+  EXPECT_NE(clean.find("\"union_euler_ref\": null"), std::string::npos) << clean;
+  EXPECT_NE(clean.find("\"topology_kept\": true"), std::string::npos) << clean;
+}
+
 TEST_F(Workflow, CompareAwayFromHolesLeavesOutTheCapsOverTheReferencesHoles)
 {
   // REF: the unit sphere without its top cap (z > 0.6, a hole of radius 0.8); OTHER: a closed sphere

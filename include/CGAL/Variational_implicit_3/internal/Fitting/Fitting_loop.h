@@ -83,7 +83,7 @@ public:
     // A few faces with the inside on both sides leave the solid's topology the surface's (horse's two
     // of 97k at four crossings, 1.6e-5 of its area; two slivers of cheburashka's), beast's limbs through
     // its body (1.4e-3) do not. Without such sheets rims are followed (the topology kept: topology_to_keep.h).
-    const bool no_inner_sheets = sampler.total_area() - sampler.area() <= 1e-4 * sampler.total_area();
+    const bool no_inner_sheets = sampler.total_area() - sampler.area() <= inner_sheets_area * sampler.total_area();
     c_.set_sampler(sampler, no_inner_sheets);
     measure_.emplace(c_);
     check_.emplace(c_, *measure_, std::move(mesher_), topology_to_keep(c_, sampler, no_inner_sheets));

@@ -111,8 +111,8 @@ public:
     t.input_holes = c_.report.input.boundary_loops;
     t.to_keep = keep_.keep;
     if(keep_.of_union) {
-      t.union_euler = keep_.union_euler;
-      t.union_components = keep_.union_components;
+      t.union_euler = keep_.of_union->euler;
+      t.union_components = keep_.of_union->components;
     }
     if(triangles.empty()) return t;
     const Soup_topology mesh = analyze_soup(points.size(), [&](std::size_t i) { return points[i]; }, triangles);

@@ -18,33 +18,42 @@ namespace CGAL {
 namespace Variational_implicit_3 {
 namespace internal {
 
-/// Per triangle, 1 if it bounds the solid, tested just off its centroid. A sheet inside a
-/// self-intersecting or overlapping input (the lid of a teapot pushed into its body, a leg through
-/// a torso) has the inside on both sides: a zero set there would be a bubble or a wall inside the
-/// solid, which the sign checks then fight, so such sheets get no constraints and are not measured.
-template <class Oracle>
-std::vector<char> separating_triangles(const Fitting_context<Oracle>& c)
+/// Per triangle of `oracle`, 1 if it bounds the solid, tested just off its centroid (at most
+/// `max_offset` off it). `points` are the oracle's points scaled to a unit diagonal, which `user`
+/// maps back to its `Point_3`. A sheet inside a self-intersecting or overlapping input (the lid of a
+/// teapot pushed into its body, a leg through a torso) has the inside on both sides: a zero set
+/// there would be a bubble or a wall inside the solid, which the sign checks then fight, so such
+/// sheets get no constraints and are not measured (and `varimp compare` judges their union).
+template <class Oracle, class To_user>
+std::vector<char> separating_triangles(const Oracle& oracle, const std::vector<Vec3>& points, const To_user& user, double max_offset)
 {
   typedef typename Oracle::Point_3 Point_3;
-  const auto& tris = c.oracle.triangles();
-  const auto& signs = c.oracle.triangle_signs();
+  const auto& tris = oracle.triangles();
+  const auto& signs = oracle.triangle_signs();
   std::vector<Point_3> q;
   q.reserve(2 * tris.size());
   for(std::size_t t = 0; t < tris.size(); ++t) {
-    const Vec3 &a = c.points[tris[t][0]], &b = c.points[tris[t][1]], &p = c.points[tris[t][2]];
+    const Vec3 &a = points[tris[t][0]], &b = points[tris[t][1]], &p = points[tris[t][2]];
     Vec3 n = cross(sub(b, a), sub(p, a));
     const double len = norm(n);
     // Well inside the wall it tests: far below the triangle's size and the tolerance.
-    const double eps = (std::max)(1e-9, (std::min)(0.05 * c.tol, 0.1 * std::sqrt(0.5 * len)));
+    const double eps = (std::max)(1e-9, (std::min)(max_offset, 0.1 * std::sqrt(0.5 * len)));
     for(double& x : n) x *= (len > 0 ? double(signs[t]) / len : 0.0);
     const Vec3 centre{{(a[0] + b[0] + p[0]) / 3, (a[1] + b[1] + p[1]) / 3, (a[2] + b[2] + p[2]) / 3}};
-    q.push_back(c.user(add_scaled(centre, eps, n)));
-    q.push_back(c.user(add_scaled(centre, -eps, n)));
+    q.push_back(user(add_scaled(centre, eps, n)));
+    q.push_back(user(add_scaled(centre, -eps, n)));
   }
-  const auto inside = c.oracle.are_inside(q);
+  const auto inside = oracle.are_inside(q);
   std::vector<char> separating(tris.size());
   for(std::size_t t = 0; t < tris.size(); ++t) separating[t] = char(inside[2 * t] != inside[2 * t + 1]);
   return separating;
+}
+
+/// The fit's: offsets below a twentieth of its tolerance.
+template <class Oracle>
+std::vector<char> separating_triangles(const Fitting_context<Oracle>& c)
+{
+  return separating_triangles(c.oracle, c.points, [&c](const Vec3& u) { return c.user(u); }, 0.05 * c.tol);
 }
 
 /// A closed shell of the input most of whose faces have the inside on both sides (say, a shell
