@@ -145,7 +145,8 @@ std::optional<VI::internal::Union_topology> solid_topology(const Oracle& ref, co
     bounding += separating[t] ? a : 0.0;
   }
   if(total - bounding <= VI::internal::inner_sheets_area * total) return std::nullopt;
-  return VI::internal::union_topology(points, VI::internal::oriented_triangles(ref.triangles(), ref.triangle_signs()), bounding, total);
+  return VI::internal::union_topology(ref.points(), VI::internal::oriented_triangles(ref.triangles(), ref.triangle_signs()),
+                                      bounding * diag * diag, total * diag * diag);
 }
 
 // Whether OTHER has REF's Euler characteristic and components (or those of the solid REF's crossing

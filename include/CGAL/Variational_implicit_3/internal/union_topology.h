@@ -47,18 +47,24 @@ struct Union_topology
 /// the inside behind, a closed manifold whose sheets cross) bound, by CGAL's autorefinement
 /// (`Polygon_mesh_processing::experimental::autorefine_and_remove_self_intersections`, CGAL 5.5).
 /// Trusted only if the autorefinement reports success, its surface is closed, and its area is
-/// `separating_area` (the area of the triangles that separate the inside from the outside) within 2%
-/// of `total_area`: on some meshes Debian's CGAL 5.5 returns a few stray triangles (CGAL's elk and
-/// cow, whose sheets do not cross), and it throws on triple crossings (beast). Empty otherwise.
-inline std::optional<Union_topology> union_topology(const std::vector<std::array<double, 3>>& points,
-                                                    const std::vector<std::array<std::size_t, 3>>& triangles,
-                                                    double separating_area, double total_area)
+/// `separating_area` (the area of the triangles that separate the inside from the outside, in the
+/// units of `points`) within 2% of `total_area`: on some meshes Debian's CGAL 5.5 returns a few
+/// stray triangles (CGAL's elk and cow, whose sheets do not cross), and it throws on triple
+/// crossings (beast). Empty otherwise, and for degenerate triangles, which it does not accept:
+/// pass the input's own points (the oracle's, from which degenerate triangles were dropped), not
+/// rounded ones.
+template <class Point_3>
+std::optional<Union_topology> union_topology(const std::vector<Point_3>& points,
+                                             const std::vector<std::array<std::size_t, 3>>& triangles,
+                                             double separating_area, double total_area)
 {
   typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
   typedef CGAL::Surface_mesh<K::Point_3> Mesh;
   std::vector<K::Point_3> corners;
   corners.reserve(points.size());
-  for(const auto& p : points) corners.emplace_back(p[0], p[1], p[2]);
+  for(const auto& p : points) corners.emplace_back(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
+  for(const auto& t : triangles)
+    if(CGAL::collinear(corners[t[0]], corners[t[1]], corners[t[2]])) return std::nullopt;
   Mesh m;
   try {
     if(!CGAL::Polygon_mesh_processing::is_polygon_soup_a_polygon_mesh(triangles)) return std::nullopt;

@@ -33,9 +33,11 @@ Topology_to_keep topology_to_keep(const Fitting_context<Oracle>& c, const Surfac
   Topology_to_keep t;
   const Mesh_facts& input = c.report.input;
   if(!input.manifold()) return t;
-  if(!no_inner_sheets && input.closed)
-    t.of_union = union_topology(c.points, oriented_triangles(c.oracle.triangles(), c.oracle.triangle_signs()), sampler.area(),
-                                sampler.total_area());
+  if(!no_inner_sheets && input.closed) {
+    const double square = c.diagonal * c.diagonal;  // the sampler's areas are the unit diagonal's
+    t.of_union = union_topology(c.oracle.points(), oriented_triangles(c.oracle.triangles(), c.oracle.triangle_signs()),
+                                square * sampler.area(), square * sampler.total_area());
+  }
   t.keep = no_inner_sheets || t.of_union.has_value();
   return t;
 }
