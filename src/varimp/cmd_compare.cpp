@@ -18,6 +18,7 @@
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Random.h>
+#include <CGAL/Variational_implicit_3/Fitting_options.h>
 #include <CGAL/Variational_implicit_3/Mesh_oracle_3.h>
 #include <CGAL/Variational_implicit_3/read_triangle_soup.h>
 #include <CGAL/Variational_implicit_3/internal/Point_hash_grid.h>
@@ -135,18 +136,13 @@ std::optional<VI::internal::Union_topology> solid_topology(const Oracle& ref, co
   std::vector<VI::internal::Vec3> points;  // scaled to a unit diagonal, as the fit's
   for(const K::Point_3& p : ref.points()) points.push_back({{p.x() / diag, p.y() / diag, p.z() / diag}});
   const auto user = [diag](const VI::internal::Vec3& u) { return K::Point_3(u[0] * diag, u[1] * diag, u[2] * diag); };
-  const std::vector<char> separating = VI::internal::separating_triangles(ref, points, user, 0.05 * 1e-3);  // the fit's at its default tolerance
-  double total = 0, bounding = 0;
-  for(std::size_t t = 0; t < separating.size(); ++t) {
-    const auto& tr = ref.triangles()[t];
-    const double a = 0.5 * VI::internal::norm(VI::internal::cross(VI::internal::sub(points[tr[1]], points[tr[0]]),
-                                                                  VI::internal::sub(points[tr[2]], points[tr[0]])));
-    total += a;
-    bounding += separating[t] ? a : 0.0;
-  }
-  if(total - bounding <= VI::internal::inner_sheets_area * total) return std::nullopt;
+  // The fit's test at its default tolerance, and its areas (of the separating faces, of all).
+  const double offset = VI::internal::separating_test_offset(VI::Fitting_options().tolerance());
+  const VI::internal::Surface_sampler s(points, ref.triangles(), ref.triangle_signs(),
+                                        VI::internal::separating_triangles(ref, points, user, offset));
+  if(s.total_area() - s.area() <= VI::internal::inner_sheets_area * s.total_area()) return std::nullopt;
   return VI::internal::union_topology(ref.points(), VI::internal::oriented_triangles(ref.triangles(), ref.triangle_signs()),
-                                      bounding * diag * diag, total * diag * diag);
+                                      s.area() * diag * diag, s.total_area() * diag * diag);
 }
 
 // Whether OTHER has REF's Euler characteristic and components (or those of the solid REF's crossing
@@ -156,8 +152,9 @@ varimp::Json topology_kept(const VI::Mesh_facts& ref, const std::optional<VI::in
                            const VI::Mesh_facts& other)
 {
   if(!ref.closed_manifold()) return nullptr;
-  if(solid) return solid->euler == other.euler_characteristic() && solid->components == other.components;
-  return ref.euler_characteristic() == other.euler_characteristic() && ref.components == other.components;
+  const long euler = solid ? solid->euler : ref.euler_characteristic();
+  const std::size_t components = solid ? solid->components : ref.components;
+  return euler == other.euler_characteristic() && components == other.components;
 }
 
 int run(const std::vector<std::string>& args)

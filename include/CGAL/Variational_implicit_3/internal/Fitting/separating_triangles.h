@@ -49,11 +49,14 @@ std::vector<char> separating_triangles(const Oracle& oracle, const std::vector<V
   return separating;
 }
 
-/// The fit's: offsets below a twentieth of its tolerance.
+/// The largest offset of the test at a fit's tolerance (a fraction of the diagonal): a twentieth.
+inline double separating_test_offset(double tolerance) { return 0.05 * tolerance; }
+
+/// The fit's.
 template <class Oracle>
 std::vector<char> separating_triangles(const Fitting_context<Oracle>& c)
 {
-  return separating_triangles(c.oracle, c.points, [&c](const Vec3& u) { return c.user(u); }, 0.05 * c.tol);
+  return separating_triangles(c.oracle, c.points, [&c](const Vec3& u) { return c.user(u); }, separating_test_offset(c.tol));
 }
 
 /// A closed shell of the input most of whose faces have the inside on both sides (say, a shell
