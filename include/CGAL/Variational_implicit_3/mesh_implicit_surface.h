@@ -21,7 +21,12 @@
 #include <CGAL/Polygon_mesh_processing/orientation.h>
 #include <CGAL/Surface_mesh/Surface_mesh_fwd.h>
 #include <CGAL/Surface_mesh_default_criteria_3.h>
+#include <CGAL/version.h>
+#if CGAL_VERSION_NR < 1060000000
+#include <CGAL/Robust_weighted_circumcenter_filtered_traits_3.h>
+#else
 #include <CGAL/Robust_circumcenter_traits_3.h>
+#endif
 #include <CGAL/Surface_mesh_cell_base_3.h>
 #include <CGAL/Surface_mesh_vertex_base_3.h>
 #include <CGAL/Triangulation_data_structure_3.h>
@@ -117,8 +122,16 @@ private:
   std::size_t time_stamp_ = std::size_t(-1);
 };
 
-// Surface_mesh_default_triangulation_3 with time-stamped vertices and cells.
+// Surface_mesh_default_triangulation_3 with time-stamped vertices and cells, and circumcentres
+// filtered as Poisson_reconstruction_function's are: computed in doubles and taken when they pass a
+// check, exactly only near degenerate cells. The default traits construct every one exactly
+// (Epeck), a tenth of a mesh's time (benchmark/README.md, "Filtered circumcentres"). CGAL 6 has
+// moved the filtered traits inside Poisson's package; there the exact ones stay.
+#if CGAL_VERSION_NR < 1060000000
+typedef CGAL::Robust_circumcenter_filtered_traits_3<CGAL::Exact_predicates_inexact_constructions_kernel> Surface_mesher_traits;
+#else
 typedef CGAL::Robust_circumcenter_traits_3<CGAL::Exact_predicates_inexact_constructions_kernel> Surface_mesher_traits;
+#endif
 typedef CGAL::Delaunay_triangulation_3<
     Surface_mesher_traits,
     CGAL::Triangulation_data_structure_3<
