@@ -202,7 +202,9 @@ public:
   /// `make_variational_implicit()` builds the oracle from a mesh; the overload that takes an oracle
   /// uses that oracle's own. Default `Mesh_oracle_options()`.
   Fitting_options& oracle_options(const Mesh_oracle_options& o) { oracle_options_ = o; return *this; }
-  /// Seed of the random sampling (default 0); the same seed gives the same result.
+  /// Seed of the random sampling (default 0); the same seed gives the same result on the same number
+  /// of threads. Another number of threads changes the dense factorization's rounding (OpenBLAS
+  /// blocks its work by thread), and the loop's path follows from the first round on.
   Fitting_options& seed(unsigned long s) { seed_ = s; return *this; }
   /// Threads for TBB and OpenBLAS together; 0 (default) leaves both as they are.
   Fitting_options& threads(int n) { threads_ = n; return *this; }
