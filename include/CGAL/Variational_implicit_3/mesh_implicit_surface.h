@@ -125,8 +125,9 @@ private:
 // Surface_mesh_default_triangulation_3 with time-stamped vertices and cells, and circumcentres
 // filtered as Poisson_reconstruction_function's are: computed in doubles and taken when they pass a
 // check, exactly only near degenerate cells. The default traits construct every one exactly
-// (Epeck), a tenth of a mesh's time (benchmark/README.md, "Filtered circumcentres"). CGAL 6 has
-// moved the filtered traits inside Poisson's package; there the exact ones stay.
+// (Epeck), a tenth of a mesh's time (benchmark/README.md, "Filtered circumcentres"). The filtered
+// traits are those of CGAL 5.x's Robust_weighted_circumcenter_filtered_traits_3.h; with CGAL 6,
+// where Mesh_3 is the default mesher and that class is not relied on, the exact ones stay.
 #if CGAL_VERSION_NR < 1060000000
 typedef CGAL::Robust_circumcenter_filtered_traits_3<CGAL::Exact_predicates_inexact_constructions_kernel> Surface_mesher_traits;
 #else
