@@ -419,13 +419,13 @@ TEST(Fitting, StoppedShortReportsTheInputsDistanceToItsMesh)
   EXPECT_DOUBLE_EQ(r.worst.front().error, r.max_error);  // the farthest point, first
 }
 
-// `triangles` without those whose vertices all lie beyond x = cut (a cap of a closed surface), the
-// hole closed by a fan over its rim: a closed mesh of the same topology whose every vertex is one
-// of the given ones, which misses the cap. Returns the rim's largest x (the rim's triangles cross
-// the cut, so it lies up to an edge beyond it): the fan lies nowhere beyond.
-double replace_cap_by_fan(const std::vector<std::array<double, 3>>& points, std::vector<std::array<std::size_t, 3>>& triangles, double cut)
+// `triangles` without those with a vertex beyond x = cut (a cap of a closed surface), the hole
+// closed by a fan over its rim: a closed mesh of the same topology whose every vertex is one of the
+// given ones, which misses the cap. The rim, and so the fan, lies nowhere beyond the cut, whatever
+// the mesher's vertices.
+void replace_cap_by_fan(const std::vector<std::array<double, 3>>& points, std::vector<std::array<std::size_t, 3>>& triangles, double cut)
 {
-  auto beyond = [&](const std::array<std::size_t, 3>& t) { return points[t[0]][0] > cut && points[t[1]][0] > cut && points[t[2]][0] > cut; };
+  auto beyond = [&](const std::array<std::size_t, 3>& t) { return points[t[0]][0] > cut || points[t[1]][0] > cut || points[t[2]][0] > cut; };
   triangles.erase(std::remove_if(triangles.begin(), triangles.end(), beyond), triangles.end());
   std::set<std::pair<std::size_t, std::size_t>> edges;
   for(const auto& t : triangles)
@@ -433,15 +433,11 @@ double replace_cap_by_fan(const std::vector<std::array<double, 3>>& points, std:
   std::map<std::size_t, std::size_t> next;  // along the rim: the directed edges without a twin
   for(const auto& [a, b] : edges)
     if(!edges.count({b, a})) next[a] = b;
-  EXPECT_GE(next.size(), 3u);
-  if(next.size() < 3) return cut;
+  ASSERT_GE(next.size(), 3u);
   std::vector<std::size_t> rim{next.begin()->first};
   while(next.at(rim.back()) != rim.front()) rim.push_back(next.at(rim.back()));
-  EXPECT_EQ(rim.size(), next.size());  // one loop
-  double rim_x = cut;
-  for(std::size_t v : rim) rim_x = (std::max)(rim_x, points[v][0]);
+  ASSERT_EQ(rim.size(), next.size());  // one loop
   for(std::size_t i = 1; i + 1 < rim.size(); ++i) triangles.push_back({{rim[0], rim[i + 1], rim[i]}});
-  return rim_x;
 }
 
 // The mesh check measures the input against the mesh too: a mesh whose every vertex lies on the
@@ -454,20 +450,16 @@ TEST(Fitting, MeshThatMissesInputFailsTheCheck)
 {
   const Soup two = merged(sphere(1.0, 24), sphere(1.0, 24, Kernel::Point_3(4, 0, 0)));
   const Oracle oracle(two);
-  double rim_x = 4.5;  // the largest of the checked meshes' rims
-  const VI::internal::Zero_set_mesher without_cap = [&rim_x](const VI::Cubic_rbf_model& model, std::vector<std::array<double, 3>>& points,
-                                                             std::vector<std::array<std::size_t, 3>>& triangles,
-                                                             const std::atomic<bool>* cancel, double max_facets) {
+  const VI::internal::Zero_set_mesher without_cap = [](const VI::Cubic_rbf_model& model, std::vector<std::array<double, 3>>& points,
+                                                      std::vector<std::array<std::size_t, 3>>& triangles,
+                                                      const std::atomic<bool>* cancel, double max_facets) {
     VI::internal::mesh_zero_set_for_check(model, points, triangles, cancel, max_facets);
-    rim_x = (std::max)(rim_x, replace_cap_by_fan(points, triangles, 4.5));
+    replace_cap_by_fan(points, triangles, 4.5);
   };
   VI::Fitting_report r;
   VI::internal::fit_cubic_rbf(oracle, VI::Fitting_options().tolerance(2e-3), r, without_cap);
   EXPECT_FALSE(r.converged) << r.stop_reason;
-  ASSERT_LT(rim_x, 4.75);  // the fans cut off most of the cap
-  // The cap's pole (x = 5) lies at least 5 - rim_x from every fan; the input's samples near it, a
-  // little less.
-  const double missed = 0.8 * (5 - rim_x) / r.diagonal;
+  const double missed = 0.4 / r.diagonal;  // the cap's pole is 0.5 from the fan
   std::size_t checked = 0;
   for(const VI::Fitting_iteration& it : r.iterations)
     if(it.mesh_checked) {
