@@ -11,7 +11,8 @@
 // exactly-coincident vertices; where REF is closed but its sheets cross, the topology OTHER should have is the
 // solid's they bound, as the fit judges it (internal/union_topology.h). With --away-from-holes R the Hausdorff distances are also given without
 // what lies within R of REF's holes (its boundary edges): REF's points there, and OTHER's points whose
-// closest point of REF is there — the caps that close REF's holes, the rule the fit judges itself by.
+// closest point of REF is there or which lie nearer a cap over one of REF's holes (a fan over its rim)
+// than to REF — the caps that close REF's holes.
 #include "cli.h"
 #include "command.h"
 #include "json.h"
@@ -23,6 +24,8 @@
 #include <CGAL/Variational_implicit_3/read_triangle_soup.h>
 #include <CGAL/Variational_implicit_3/internal/Point_hash_grid.h>
 #include <CGAL/Variational_implicit_3/internal/Fitting/Surface_sampler.h>
+#include <CGAL/Variational_implicit_3/internal/Fitting/hole_caps.h>
+#include <CGAL/Variational_implicit_3/internal/Oracle/Closest_point_tree.h>
 #include <CGAL/Variational_implicit_3/internal/Fitting/separating_triangles.h>
 #include <CGAL/Variational_implicit_3/internal/union_topology.h>
 #include <CGAL/Variational_implicit_3/internal/parallel.h>
@@ -76,7 +79,8 @@ struct Distances
   double max_away = 0;  // max over the points that count away from REF's holes
 };
 
-// Points within `radius` of a boundary edge of a soup (a hole's rim).
+// A soup's holes: points within `radius` of a boundary edge (a hole's rim), and points nearer a
+// cap over a hole (internal/Fitting/hole_caps.h) than a given distance.
 class Rim
 {
 public:
@@ -88,19 +92,34 @@ public:
     const VI::internal::Surface_sampler sampler(points, s.triangles, std::vector<signed char>(s.triangles.size(), 1));
     for(const auto& p : sampler.boundary_points(radius / 4)) grid_.insert(p);
     edges_ = sampler.number_of_boundary_edges();
+    const VI::internal::Hole_caps caps = VI::internal::hole_caps(points, sampler);
+    if(!caps.triangles.empty()) caps_.build(caps.points, caps.triangles);
   }
   bool near(const K::Point_3& p) const { return edges_ > 0 && grid_.has_point_within({{p.x(), p.y(), p.z()}}, radius_); }
+  /// Whether `p` lies nearer a cap over a hole than `distance`.
+  bool over_hole(const K::Point_3& p, double distance) const
+  {
+    if(edges_ == 0) return false;
+    const double q[3] = {p.x(), p.y(), p.z()};
+    double on_cap[3];
+    std::size_t triangle;
+    return caps_.closest(q, on_cap, triangle) < distance * distance;
+  }
   std::size_t edges() const { return edges_; }
 
 private:
   double radius_;
   VI::internal::Point_hash_grid grid_;
+  VI::internal::Closest_point_tree caps_;
   std::size_t edges_ = 0;
 };
 
-// Distances from `samples` to the surface of `to`. With a rim, a sample counts away from the holes
-// unless its closest point of `to` (when `to` is REF) or the sample itself (a point of REF) lies
-// near one.
+// Distances from `samples` to the surface of `to`. With a rim, a sample of REF counts away from the
+// holes unless it lies near a rim; a sample of OTHER (`to` is REF) unless its closest point of REF
+// lies near a rim or it lies nearer a cap over one of REF's holes than to REF: the middle of a wide
+// hole's cap is nearer a wall than the rim (beetle's open bottom, 0.36 x 0.88 of its diagonal: a
+// fan over it lies up to 17.7% of the diagonal from the input where its closest input point is
+// not within 1% of a rim).
 Distances distances(const std::vector<K::Point_3>& samples, const Oracle& to, const Rim* rim, bool to_is_ref)
 {
   std::vector<double> d(samples.size());
@@ -110,7 +129,7 @@ Distances distances(const std::vector<K::Point_3>& samples, const Oracle& to, co
       if(rim && to_is_ref) {
         const K::Point_3 c = to.closest_point(samples[i]).first;
         d[i] = std::sqrt(CGAL::to_double(CGAL::squared_distance(samples[i], c)));
-        counts[i] = !rim->near(c);
+        counts[i] = !rim->near(c) && !rim->over_hole(samples[i], d[i]);
       } else {
         d[i] = CGAL::to_double(to.distance(samples[i]));
         if(rim) counts[i] = !rim->near(samples[i]);
@@ -220,8 +239,9 @@ const varimp::Register_command reg("compare",
    "      where it cannot resolve them), which topology_kept then asks of OTHER; works on broken meshes\n"
    "      (soups) too.\n"
    "      --away-from-holes R adds both Hausdorff distances without what lies within R (a fraction of\n"
-   "      REF's diagonal) of REF's boundary edges: REF's points there and OTHER's points whose closest\n"
-   "      point of REF is there (the caps over REF's holes)",
+   "      REF's diagonal) of REF's boundary edges: REF's points there, and OTHER's points whose closest\n"
+   "      point of REF is there or which lie nearer a fan over one of REF's holes than to REF (the caps\n"
+   "      over REF's holes)",
    run});
 
 } // namespace

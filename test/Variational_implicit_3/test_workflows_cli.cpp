@@ -12,6 +12,7 @@
 #endif
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -156,6 +157,40 @@ TEST_F(Workflow, CompareAwayFromHolesLeavesOutTheCapsOverTheReferencesHoles)
   EXPECT_EQ(json_value(plain.out, "hausdorff_other_to_ref"), json_value(r.out, "hausdorff_other_to_ref"));
   EXPECT_TRUE(std::isnan(json_value(plain.out, "hausdorff_other_to_ref_away_from_holes")));
   EXPECT_EQ(run("compare " + ref + " " + other + " --away-from-holes -1").status, 2);
+}
+
+// A cap over a wide hole can lie nearer the input's walls than its rim: REF is a unit box without its
+// top; OTHER closes it with a top that sinks to a point 0.3 below the rim, 0.5 from every wall and
+// 0.58 from the rim. Such a cap is left out as well (it lies nearer a fan over the hole than to
+// REF); a bump elsewhere still counts.
+TEST_F(Workflow, CompareAwayFromHolesLeavesOutAWideCapNearerTheWallsThanTheRim)
+{
+  const Soup closed = box(Kernel::Point_3(0, 0, 0), Kernel::Point_3(1, 1, 1), 4);
+  Soup open = closed;
+  open.triangles.clear();
+  for(const auto& t : closed.triangles)
+    if(!(closed.points[t[0]].z() == 1 && closed.points[t[1]].z() == 1 && closed.points[t[2]].z() == 1))
+      open.triangles.push_back(t);
+  // The top's points sink by 0.3 (1 - m), m = 1 on the rim and 0 at the centre; the bottom's centre
+  // moves 0.2 down (outward) in the other.
+  Soup sunk = closed, bumped = closed;
+  for(auto& p : sunk.points)
+    if(p.z() == 1) {
+      const double m = (std::max)(std::abs(2 * p.x() - 1), std::abs(2 * p.y() - 1));
+      p = Kernel::Point_3(p.x(), p.y(), 1 - 0.3 * (1 - m));
+    }
+  for(auto& p : bumped.points)
+    if(p == Kernel::Point_3(0.5, 0.5, 0)) p = Kernel::Point_3(0.5, 0.5, -0.2);
+  const std::string ref = off("cup.off", open);
+  const Result r = run("compare " + ref + " " + off("sunk.off", sunk) + " --away-from-holes 0.05");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const double diag = json_value(r.out, "diag");
+  EXPECT_NEAR(json_value(r.out, "hausdorff_other_to_ref") * diag, 0.5, 1e-9);  // the sunk top's centre, from the walls
+  EXPECT_LT(json_value(r.out, "hausdorff_other_to_ref_away_from_holes") * diag, 1e-9) << r.out;
+  EXPECT_LT(json_value(r.out, "hausdorff_ref_to_other_away_from_holes") * diag, 1e-9) << r.out;
+  const Result b = run("compare " + ref + " " + off("bumped.off", bumped) + " --away-from-holes 0.05");
+  ASSERT_EQ(b.status, 0) << b.err;
+  EXPECT_NEAR(json_value(b.out, "hausdorff_other_to_ref_away_from_holes") * diag, 0.2, 1e-9) << b.out;
 }
 
 TEST_F(Workflow, CompareRefusesBadInputWithOneLine)

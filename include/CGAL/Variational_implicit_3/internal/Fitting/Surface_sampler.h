@@ -50,6 +50,11 @@ struct Surface_sample
 class Surface_sampler
 {
 public:
+  struct Edge
+  {
+    std::size_t a, b, t;  ///< endpoints (indices into the points) and one incident triangle
+  };
+
   /// `points` in normalized coordinates; `signs[t]` = +1 or -1 turns triangle t outward (the
   /// oracle's orientation handling). `separating[t]` = 0 marks a triangle with the same side of the
   /// solid on both of its faces (a sheet inside a self-intersecting or overlapping input, or a doubled
@@ -160,6 +165,8 @@ public:
 
   std::size_t number_of_crease_edges() const { return creases_.size(); }
   std::size_t number_of_boundary_edges() const { return boundary_.size(); }
+  /// The edges of one triangle only (the holes' rims), their endpoints welded.
+  const std::vector<Edge>& boundary_edges() const { return boundary_; }
 
   /// A well-spread subset of `candidates` of size `k`: farthest-point sampling from the first.
   static std::vector<Surface_sample> farthest_point_subset(const std::vector<Surface_sample>& candidates, std::size_t k)
@@ -199,11 +206,6 @@ private:
     const Vec3& A = points_[tri[0]];
     return {add_scaled(add_scaled(A, r1, sub(points_[tri[1]], A)), r2, sub(points_[tri[2]], A)), normals_[t], t};
   }
-
-  struct Edge
-  {
-    std::size_t a, b, t;  // endpoints (indices into points_) and one incident triangle
-  };
 
   template <class Rng>
   std::vector<Surface_sample> edge_samples(const std::vector<Edge>& edges, const std::vector<double>& cumulative,
