@@ -93,13 +93,12 @@ public:
     for(const auto& p : sampler.boundary_points(radius / 4)) grid_.insert(p);
     edges_ = sampler.number_of_boundary_edges();
     const VI::internal::Hole_caps caps = VI::internal::hole_caps(points, sampler);
-    if(!caps.triangles.empty()) caps_.build(caps.points, caps.triangles);
+    caps_.build(caps.points, caps.triangles);  // no triangle without a hole: then nothing is over one
   }
   bool near(const K::Point_3& p) const { return edges_ > 0 && grid_.has_point_within({{p.x(), p.y(), p.z()}}, radius_); }
   /// Whether `p` lies nearer a cap over a hole than `distance`.
   bool over_hole(const K::Point_3& p, double distance) const
   {
-    if(edges_ == 0) return false;
     const double q[3] = {p.x(), p.y(), p.z()};
     double on_cap[3];
     std::size_t triangle;
